@@ -1,0 +1,95 @@
+# IceLattice: lattice models of ice failure, as a LAMMPS plugin package.
+# SPDX-License-Identifier: GPL-2.0-or-later
+#
+#   cmake -S . -B build && cmake --build build -j2
+#
+# Against Debian's LAMMPS (liblammps-dev) the full headers of the installed
+# version are fetched once from Debian's source package (Debian ships an
+# incomplete set). -DLAMMPS_SOURCE_DIR=/path/to/lammps[/src] uses any other tree;
+# -DICELATTICE_PLUGIN_ONLY=ON builds only icelatticeplugin.so (no liblammps
+# needed: e.g. a compile check against another LAMMPS version).
+cmake_minimum_required(VERSION 3.16)
+project(IceLattice VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
+
+option(ICELATTICE_PLUGIN_ONLY "Build only the plugin (no link against liblammps)" OFF)
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (or its src/) whose headers to use")
+set(ICELATTICE_CACHE_DIR "$ENV{HOME}/.cache/icelattice" CACHE PATH
+    "Where fetched LAMMPS sources are kept")
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+if(NOT ICELATTICE_PLUGIN_ONLY)
+  find_library(LAMMPS_LIBRARY NAMES lammps REQUIRED)
+  message(STATUS "IceLattice: LAMMPS library ${LAMMPS_LIBRARY}")
+endif()
+
+# --- the LAMMPS headers -----------------------------------------------------
+if(NOT LAMMPS_SOURCE_DIR)
+  find_path(LAMMPS_INSTALLED_INCLUDE lammps.h PATH_SUFFIXES lammps)
+  if(LAMMPS_INSTALLED_INCLUDE AND EXISTS "${LAMMPS_INSTALLED_INCLUDE}/fmt/format.h"
+     AND EXISTS "${LAMMPS_INSTALLED_INCLUDE}/exceptions.h"
+     AND EXISTS "${LAMMPS_INSTALLED_INCLUDE}/lammpsplugin.h")
+    set(LAMMPS_SOURCE_DIR "${LAMMPS_INSTALLED_INCLUDE}")
+  else()
+    # Debian's liblammps-dev lacks fmt/ and exceptions.h: take the headers of the
+    # exactly matching Debian source package.
+    execute_process(COMMAND dpkg-query -W -f=\${source:Version} liblammps-dev
+                    OUTPUT_VARIABLE _deb_version RESULT_VARIABLE _rc
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT _rc EQUAL 0 OR NOT _deb_version)
+      message(FATAL_ERROR "IceLattice: the installed LAMMPS headers are incomplete and no Debian "
+              "package liblammps-dev was found. Pass -DLAMMPS_SOURCE_DIR=/path/to/lammps/src")
+    endif()
+    execute_process(COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cmake/fetch-lammps-source.sh
+                            bookworm "lammps=${_deb_version}" "${ICELATTICE_CACHE_DIR}"
+                    OUTPUT_VARIABLE _tree RESULT_VARIABLE _rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT _rc EQUAL 0)
+      message(FATAL_ERROR "IceLattice: could not fetch the LAMMPS ${_deb_version} source package")
+    endif()
+    set(LAMMPS_SOURCE_DIR "${_tree}/src")
+  endif()
+endif()
+if(EXISTS "${LAMMPS_SOURCE_DIR}/src/pointers.h")
+  set(LAMMPS_SOURCE_DIR "${LAMMPS_SOURCE_DIR}/src")
+endif()
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/pointers.h")
+  message(FATAL_ERROR "IceLattice: no LAMMPS headers in ${LAMMPS_SOURCE_DIR}")
+endif()
+file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _ver REGEX "LAMMPS_VERSION")
+message(STATUS "IceLattice: LAMMPS headers ${LAMMPS_SOURCE_DIR} (${_ver})")
+
+# --- the styles ---------------------------------------------------------------
+set(ICELATTICE_STYLE_SOURCES
+  src/bond_ice_brittle.cpp
+  src/compute_ice_cracks.cpp
+  src/fix_ice_bond_state.cpp
+  src/ice_bond_base.cpp
+  src/icelattice_register.cpp
+)
+add_library(icelattice_styles OBJECT ${ICELATTICE_STYLE_SOURCES})
+target_include_directories(icelattice_styles PUBLIC src "${LAMMPS_SOURCE_DIR}" "${LAMMPS_SOURCE_DIR}/PLUGIN")
+target_compile_definitions(icelattice_styles PUBLIC LAMMPS_SMALLBIG)
+target_compile_options(icelattice_styles PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_link_libraries(icelattice_styles PUBLIC MPI::MPI_CXX)
+
+# plugin for `plugin load` (and the Python registration)
+add_library(icelatticeplugin MODULE src/icelattice_plugin.cpp $<TARGET_OBJECTS:icelattice_styles>)
+target_link_libraries(icelatticeplugin PRIVATE icelattice_styles)
+set_target_properties(icelatticeplugin PROPERTIES PREFIX "" SUFFIX ".so")
+
+if(NOT ICELATTICE_PLUGIN_ONLY)
+  target_link_libraries(icelatticeplugin PRIVATE ${LAMMPS_LIBRARY})
+  add_executable(lmp_ice src/main.cpp $<TARGET_OBJECTS:icelattice_styles>)
+  target_link_libraries(lmp_ice PRIVATE icelattice_styles ${LAMMPS_LIBRARY})
+
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,41 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(ice/brittle,BondIceBrittle);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_ICE_BRITTLE_H
+#define LMP_BOND_ICE_BRITTLE_H
+
+#include "ice_bond_base.h"
+
+namespace LAMMPS_NS {
+
+class BondIceBrittle : public IceBondBase {
+ public:
+  BondIceBrittle(class LAMMPS *);
+  ~BondIceBrittle() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  void *extract(const char *, int &) override;
+
+ protected:
+  double *k, *b, *ft;    // spring (N/m), dashpot (N s/m), strength (N) per bond type
+
+  void allocate();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,87 @@
+/* ----------------------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+
+   Global vector: [1] broken bonds, [2] crack length (2-D, m) or crack area
+   (3-D, m^2), [3] intact bonds; over bonds with both atoms in the group.
+   A broken bond of rest length r0 cuts one face of the lattice's dual
+   (Voronoi) cells: length r0/sqrt(3) in the 2-D triangular lattice, area
+   r0^2/(2 sqrt(2)) in the 3-D fcc lattice.
+------------------------------------------------------------------------- */
+
+#include "compute_ice_cracks.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_ice_bond_state.h"
+#include "force.h"
+#include "ice_bond_base.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+ComputeIceCracks::ComputeIceCracks(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg)
+{
+  if (narg != 3) error->all(FLERR, "Illegal compute ice/cracks command: it takes no arguments");
+  if (atom->molecular != 1)
+    error->all(FLERR, "Compute ice/cracks requires an atom style with bonds (e.g. atom_style bond)");
+  vector_flag = 1;
+  size_vector = 3;
+  extvector = 0;
+  vector = new double[3];
+}
+
+ComputeIceCracks::~ComputeIceCracks()
+{
+  delete[] vector;
+}
+
+void ComputeIceCracks::init() {}
+
+void ComputeIceCracks::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+
+  FixIceBondState *state = nullptr;
+  const int ifix = modify->find_fix(IceBondBase::STATE_FIX_ID);
+  if (ifix >= 0) state = dynamic_cast<FixIceBondState *>(modify->fix[ifix]);
+
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  tagint *tag = atom->tag;
+  int *mask = atom->mask;
+  int *num_bond = atom->num_bond;
+  int **bond_type = atom->bond_type;
+  tagint **bond_atom = atom->bond_atom;
+  // the dual-cell face that a broken bond of rest length r0 cuts, per r0^(dim-1)
+  const bool is3d = domain->dimension == 3;
+  const double face = is3d ? 1.0 / (2.0 * sqrt(2.0)) : 1.0 / sqrt(3.0);
+
+  double local[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int m = 0; m < num_bond[i]; m++) {
+      if (bond_type[i][m] <= 0) continue;
+      const tagint jtag = bond_atom[i][m];
+      // with newton_bond off both atoms list the bond: count it once, at the lower tag
+      if (!newton_bond && tag[i] > jtag) continue;
+      const int j = atom->map(jtag);
+      if (j < 0)
+        error->one(FLERR, "Compute ice/cracks: bond atom {} of atom {} is missing", jtag, tag[i]);
+      if (!(mask[j] & groupbit)) continue;
+      const double *s = state ? state->find(i, jtag) : nullptr;
+      if (s && s[FixIceBondState::STATUS] == FixIceBondState::BROKEN) {
+        const double r0 = s[FixIceBondState::R0];
+        local[0] += 1.0;
+        local[1] += face * (is3d ? r0 * r0 : r0);
+      } else {
+        local[2] += 1.0;
+      }
+    }
+  }
+  MPI_Allreduce(local, vector, 3, MPI_DOUBLE, MPI_SUM, world);
+}

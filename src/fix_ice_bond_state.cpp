@@ -1,0 +1,242 @@
+/* ----------------------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+
+   Per-bond state (rest length, broken flag, viscous strain, ...) kept with
+   the atoms' bond slots. Follows the idea of LAMMPS's fix bond/history.
+------------------------------------------------------------------------- */
+
+#include "fix_ice_bond_state.h"
+
+#include "atom.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neighbor.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr)
+{
+  if (narg != 4) error->all(FLERR, "Illegal fix ice/bond/state command: expected 1 argument (nvalues)");
+  nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (nvalues < 2) error->all(FLERR, "Fix ice/bond/state: nvalues must be >= 2, got {}", nvalues);
+  if (atom->molecular != 1)
+    error->all(FLERR, "Fix ice/bond/state requires an atom style with bonds (e.g. atom_style bond)");
+
+  stride = 1 + nvalues;
+  width = MAX(1, atom->bond_per_atom) * stride;
+  restart_peratom = 1;
+  create_attribute = 1;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+FixIceBondState::~FixIceBondState()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(state);
+  memory->destroy(off1);
+  memory->destroy(off2);
+  memory->destroy(r0c);
+  memory->destroy(statusc);
+}
+
+int FixIceBondState::setmask()
+{
+  return POST_NEIGHBOR;
+}
+
+void FixIceBondState::init()
+{
+  if (MAX(1, atom->bond_per_atom) * stride != width)
+    error->all(FLERR, "Fix ice/bond/state: bonds per atom changed after the fix was created");
+}
+
+void FixIceBondState::setup_post_neighbor()
+{
+  map_bondlist();
+}
+
+void FixIceBondState::post_neighbor()
+{
+  map_bondlist();
+}
+
+/* ----------------------------------------------------------------------
+   offset of the value block of bond slot m of local atom i, whose partner
+   has tag jtag; moves or creates the block so that it sits in slot m
+------------------------------------------------------------------------- */
+
+int FixIceBondState::attach(int i, int m, tagint jtag)
+{
+  double *s = state[i];
+  double *block = s + m * stride;
+  const auto want = (double) jtag;
+  if (block[0] != want) {
+    // the bond's state may sit in another slot (bonds were removed or reordered)
+    int found = -1;
+    const int nslot = width / stride;
+    for (int mm = 0; mm < nslot; mm++)
+      if (s[mm * stride] == want) {
+        found = mm;
+        break;
+      }
+    if (found >= 0) {
+      double *other = s + found * stride;
+      for (int k = 0; k < stride; k++) std::swap(block[k], other[k]);
+    } else {
+      // a new bond: its rest length is taken when a bond style first sees it
+      block[0] = want;
+      for (int k = 1; k < stride; k++) block[k] = 0.0;
+    }
+  }
+  return i * width + m * stride + 1;
+}
+
+/* ----------------------------------------------------------------------
+   map each bond-list entry to the value block(s) of its local atoms
+------------------------------------------------------------------------- */
+
+void FixIceBondState::map_bondlist()
+{
+  const int nbondlist = neighbor->nbondlist;
+  int **bondlist = neighbor->bondlist;
+  if (nbondlist > maxlist) {
+    maxlist = nbondlist;
+    memory->destroy(off1);
+    memory->destroy(off2);
+    memory->destroy(r0c);
+    memory->destroy(statusc);
+    memory->create(off1, maxlist, "ice/bond/state:off1");
+    memory->create(off2, maxlist, "ice/bond/state:off2");
+    memory->create(r0c, maxlist, "ice/bond/state:r0");
+    memory->create(statusc, maxlist, "ice/bond/state:status");
+  }
+
+  tagint *tag = atom->tag;
+  int *num_bond = atom->num_bond;
+  tagint **bond_atom = atom->bond_atom;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  double **x = atom->x;
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int i1 = bondlist[n][0];
+    const int i2 = bondlist[n][1];
+    off1[n] = off2[n] = -1;
+    for (int m = 0; m < num_bond[i1]; m++)
+      if (bond_atom[i1][m] == tag[i2]) {
+        off1[n] = attach(i1, m, tag[i2]);
+        break;
+      }
+    if (!newton_bond && i2 < nlocal)
+      for (int m = 0; m < num_bond[i2]; m++)
+        if (bond_atom[i2][m] == tag[i1]) {
+          off2[n] = attach(i2, m, tag[i1]);
+          break;
+        }
+    if (off1[n] < 0) {
+      // cannot happen with LAMMPS's bond lists; guard against silent corruption
+      error->one(FLERR, "Fix ice/bond/state: bond {}-{} is not in the bond list of atom {}",
+                 tag[i1], tag[i2], tag[i1]);
+    }
+    // a bond seen for the first time is at rest: its rest length is its length now
+    if (state[0][off1[n] + STATUS] == UNSET) {
+      const double delx = x[i1][0] - x[i2][0];
+      const double dely = x[i1][1] - x[i2][1];
+      const double delz = x[i1][2] - x[i2][2];
+      r0c[n] = 0.0;    // set() updates the lists too
+      set(n, R0, sqrt(delx * delx + dely * dely + delz * delz));
+      set(n, STATUS, INTACT);
+    }
+    r0c[n] = state[0][off1[n] + R0];
+    statusc[n] = (unsigned char) state[0][off1[n] + STATUS];
+  }
+}
+
+double *FixIceBondState::find(int i, tagint jtag) const
+{
+  if (i < 0 || i >= atom->nlocal) return nullptr;
+  const int nslot = width / stride;
+  for (int m = 0; m < nslot; m++)
+    if (state[i][m * stride] == (double) jtag) return state[i] + m * stride + 1;
+  return nullptr;
+}
+
+double FixIceBondState::memory_usage()
+{
+  return (double) atom->nmax * width * sizeof(double) + maxlist * (2.0 * sizeof(int) + sizeof(double) + 1.0);
+}
+
+void FixIceBondState::grow_arrays(int nmax)
+{
+  memory->grow(state, nmax, width, "ice/bond/state:state");
+  for (int i = nmax_state; i < nmax; i++) set_arrays(i);
+  nmax_state = nmax;
+}
+
+void FixIceBondState::set_arrays(int i)
+{
+  for (int k = 0; k < width; k++) state[i][k] = 0.0;
+}
+
+void FixIceBondState::copy_arrays(int i, int j, int /*delflag*/)
+{
+  memcpy(state[j], state[i], width * sizeof(double));
+}
+
+int FixIceBondState::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < width; k++) buf[k] = state[i][k];
+  return width;
+}
+
+int FixIceBondState::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < width; k++) state[nlocal][k] = buf[k];
+  return width;
+}
+
+int FixIceBondState::pack_restart(int i, double *buf)
+{
+  // [0] length of this record, [1] stride, then the blocks of all slots
+  buf[0] = width + 2;
+  buf[1] = stride;
+  for (int k = 0; k < width; k++) buf[k + 2] = state[i][k];
+  return width + 2;
+}
+
+void FixIceBondState::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  const int count = static_cast<int>(extra[nlocal][m]) - 2;
+  const int oldstride = MAX(1, static_cast<int>(extra[nlocal][m + 1]));
+  const double *buf = &extra[nlocal][m + 2];
+  for (int k = 0; k < width; k++) state[nlocal][k] = 0.0;
+  // slot by slot, so that a restart written with another nvalues still reads
+  const int nslot = MIN(width / stride, count / oldstride);
+  for (int s = 0; s < nslot; s++)
+    for (int k = 0; k < MIN(stride, oldstride); k++)
+      state[nlocal][s * stride + k] = buf[s * oldstride + k];
+}
+
+int FixIceBondState::size_restart(int /*nlocal*/)
+{
+  return width + 2;
+}
+
+int FixIceBondState::maxsize_restart()
+{
+  return width + 2;
+}

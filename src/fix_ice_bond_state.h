@@ -1,0 +1,95 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(ice/bond/state,FixIceBondState);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_ICE_BOND_STATE_H
+#define LMP_FIX_ICE_BOND_STATE_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+// Per-bond state of the IceLattice bond styles.
+//
+// Every atom keeps, for each of its bond slots m, a block of `stride` doubles:
+//   [0] tag of the bond partner the block belongs to (0 = empty),
+//   [1 .. nvalues] the bond's values (see the ICE_* indices below).
+// The blocks live with the atoms' bond slots, so they migrate with the atoms,
+// survive reneighbouring and go into restart files. After every neighbour-list
+// build, post_neighbor() maps each entry n of neighbor->bondlist to the block of
+// its first atom (always a local atom that holds the bond) and, with
+// newton_bond off, to the block of its second atom when that one is local too.
+// Writes go to both copies, so the per-atom data is always current. A bond seen
+// for the first time (at the setup of a run) gets its current length as rest
+// length (atoms are at their closest images in the bond list).
+class FixIceBondState : public Fix {
+ public:
+  // value indices shared by the IceLattice bond styles
+  enum { R0 = 0, STATUS = 1, DELTA_V = 2 };
+  // STATUS values
+  enum { UNSET = 0, INTACT = 1, BROKEN = 2 };
+
+  FixIceBondState(class LAMMPS *, int, char **);
+  ~FixIceBondState() override;
+  int setmask() override;
+  void init() override;
+  void setup_post_neighbor() override;
+  void post_neighbor() override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  int nvalues;    // values per bond
+
+  // Per bond-list entry n, for force loops: rest length and status, copied
+  // into contiguous arrays after each neighbour-list build (reading them costs
+  // a stream of 9 bytes per bond), and value k of the atoms' copies at
+  // base()[offset()[n] + k]. Hoist the pointers out of the loop.
+  const double *r0_list() const { return r0c; }
+  const unsigned char *status_list() const { return statusc; }
+  double *base() const { return state ? state[0] : nullptr; }
+  const int *offset() const { return off1; }
+  // set value k of bond-list entry n in every local copy (and in the lists)
+  void set(int n, int k, double value)
+  {
+    state[0][off1[n] + k] = value;
+    if (off2[n] >= 0) state[0][off2[n] + k] = value;
+    if (k == R0) r0c[n] = value;
+    if (k == STATUS) statusc[n] = (unsigned char) value;
+  }
+  // values of the bond between local atom i and the atom with tag jtag, or nullptr
+  double *find(int i, tagint jtag) const;
+
+ private:
+  int stride;       // 1 + nvalues
+  int width;        // bond_per_atom * stride
+  double **state;   // per-atom blocks
+  int nmax_state;   // rows allocated in state
+  int maxlist;
+  int *off1, *off2;    // per bond-list entry: offset of its value block(s) in state[0]
+  double *r0c;            // per bond-list entry: rest length
+  unsigned char *statusc;    // per bond-list entry: status
+
+  int attach(int i, int m, tagint jtag);
+  void map_bondlist();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

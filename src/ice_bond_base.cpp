@@ -1,0 +1,115 @@
+/* ----------------------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+------------------------------------------------------------------------- */
+
+#include "ice_bond_base.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_ice_bond_state.h"
+#include "modify.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+IceBondBase::IceBondBase(LAMMPS *lmp) :
+    Bond(lmp), state(nullptr), style_name("ice"), needs_ghost_velocity(false)
+{
+}
+
+IceBondBase::~IceBondBase() = default;
+
+void IceBondBase::init_style()
+{
+  if (atom->molecular != 1)
+    error->all(FLERR, "Bond style {} requires an atom style with bonds (e.g. atom_style bond)",
+               style_name);
+  if (needs_ghost_velocity && !comm->ghost_velocity)
+    error->all(FLERR,
+               "Bond style {} with a dashpot (b > 0) needs the velocities of ghost atoms: "
+               "add 'comm_modify vel yes' to the input",
+               style_name);
+
+  int ifix = modify->find_fix(STATE_FIX_ID);
+  if (ifix < 0) {
+    modify->add_fix(fmt::format("{} all ice/bond/state {}", STATE_FIX_ID, NVALUES));
+    ifix = modify->find_fix(STATE_FIX_ID);
+  }
+  state = dynamic_cast<FixIceBondState *>(modify->fix[ifix]);
+  if (!state || state->nvalues < NVALUES)
+    error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond state",
+               style_name, STATE_FIX_ID);
+}
+
+double *IceBondBase::bond_state(int i, int j) const
+{
+  if (!state) return nullptr;
+  double *s = state->find(i, atom->tag[j]);
+  if (!s) s = state->find(j, atom->tag[i]);
+  return s;
+}
+
+void IceBondBase::check_type_range(const char *typestr, int &ilo, int &ihi)
+{
+  const std::string t(typestr);
+  if (!t.empty() && t.find_first_not_of("0123456789") == std::string::npos) {
+    const long type = strtol(typestr, nullptr, 10);
+    if (type < 1 || type > atom->nbondtypes)
+      error->all(FLERR, "Bond_coeff {}: bond type {} does not exist (the box has bond types 1-{})",
+                 style_name, typestr, atom->nbondtypes);
+  }
+  utils::bounds(FLERR, typestr, 1, atom->nbondtypes, ilo, ihi, error);
+}
+
+static bool parse_double(const char *arg, double &value)
+{
+  if (!arg || !*arg) return false;
+  char *end = nullptr;
+  value = strtod(arg, &end);
+  return end && *end == '\0' && !std::isnan(value);
+}
+
+double IceBondBase::parse_nonneg(const char *what, const char *arg)
+{
+  double value;
+  if (!parse_double(arg, value) || std::isinf(value))
+    error->all(FLERR, "Bond_coeff {}: {} must be a number, got '{}'", style_name, what, arg);
+  if (value < 0.0)
+    error->all(FLERR, "Bond_coeff {}: {} must be >= 0, got {}", style_name, what, arg);
+  return value;
+}
+
+double IceBondBase::parse_positive(const char *what, const char *arg)
+{
+  double value = parse_nonneg(what, arg);
+  if (value <= 0.0)
+    error->all(FLERR, "Bond_coeff {}: {} must be > 0, got {}", style_name, what, arg);
+  return value;
+}
+
+double IceBondBase::parse_strength(const char *arg)
+{
+  const std::string s(arg);
+  if (s == "inf" || s == "INF" || s == "Inf" || s == "infinity")
+    return std::numeric_limits<double>::infinity();
+  double value;
+  if (!parse_double(arg, value))
+    error->all(FLERR, "Bond_coeff {}: Ft must be a number (N) or 'inf', got '{}'", style_name, arg);
+  if (value < 0.0)
+    error->all(FLERR, "Bond_coeff {}: Ft must be >= 0 or 'inf', got {}", style_name, arg);
+  return value;
+}
+
+void IceBondBase::bad_count(int narg, int nwant, const char *form)
+{
+  if (narg != nwant)
+    error->all(FLERR, "Illegal bond_coeff command for bond style {}: expected '{}', got {} argument(s)",
+               style_name, form, narg);
+}

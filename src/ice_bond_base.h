@@ -1,0 +1,44 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+------------------------------------------------------------------------- */
+
+#ifndef LMP_ICE_BOND_BASE_H
+#define LMP_ICE_BOND_BASE_H
+
+#include "bond.h"
+
+namespace LAMMPS_NS {
+
+class FixIceBondState;
+
+// What the IceLattice bond styles share: the per-bond state fix, the parsing of
+// coefficients, and the lookup of one bond's state for single().
+class IceBondBase : public Bond {
+ public:
+  IceBondBase(class LAMMPS *);
+  ~IceBondBase() override;
+  void init_style() override;
+  double equilibrium_distance(int) override { return 0.0; }
+
+  // ID of the fix that holds the per-bond state of all IceLattice bond styles
+  static constexpr const char *STATE_FIX_ID = "ICE_BOND_STATE";
+  static constexpr int NVALUES = 3;    // r0, status, delta_v
+
+  FixIceBondState *state;
+
+ protected:
+  const char *style_name;    // for error messages
+  bool needs_ghost_velocity;    // set by the style's init_style() before calling ours
+
+  double *bond_state(int i, int j) const;    // state of the bond i-j, or nullptr
+  void check_type_range(const char *typestr, int &ilo, int &ihi);
+  double parse_nonneg(const char *what, const char *arg);
+  double parse_positive(const char *what, const char *arg);
+  double parse_strength(const char *arg);
+  void bad_count(int narg, int nwant, const char *form);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,36 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+
+   The one list of IceLattice styles, used by lmp_ice, the Python
+   registration and the plugin.
+------------------------------------------------------------------------- */
+
+#ifndef ICELATTICE_STYLES_H
+#define ICELATTICE_STYLES_H
+
+#include "bond_ice_brittle.h"
+#include "compute_ice_cracks.h"
+#include "fix_ice_bond_state.h"
+
+// ICE_BOND / ICE_FIX / ICE_COMPUTE (style name, class, one-line description)
+#define ICELATTICE_STYLES                                                                 \
+  ICE_BOND("ice/brittle", LAMMPS_NS::BondIceBrittle, "brittle spring-dashpot ice element") \
+  ICE_FIX("ice/bond/state", LAMMPS_NS::FixIceBondState, "per-bond state of ice bonds")     \
+  ICE_COMPUTE("ice/cracks", LAMMPS_NS::ComputeIceCracks, "broken bonds and crack length")
+
+template <class T> LAMMPS_NS::Bond *icelattice_bond_creator(LAMMPS_NS::LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+template <class T> LAMMPS_NS::Fix *icelattice_fix_creator(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+template <class T>
+LAMMPS_NS::Compute *icelattice_compute_creator(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+
+#endif
