@@ -3,8 +3,9 @@
 # once, into a cache directory outside the build tree.
 #   fetch-lammps-source.sh SUITE SPEC CACHE_DIR
 # SUITE is a Debian suite (bookworm, trixie); SPEC what apt-get source gets
-# (lammps=20220106.git7586adbb6a+ds1-2 for an exact version, lammps/trixie for
-# that suite's current one). Prints the extracted tree.
+# (lammps=20220106.git7586adbb6a+ds1-2 for an exact version), or "newest" for
+# the newest source version apt knows (trixie's, once its deb-src entry is in).
+# Prints the extracted tree.
 # Needs root (it adds a deb-src entry) or an already filled cache.
 set -eu
 suite=$1; spec=$2; cache=$3
@@ -13,7 +14,8 @@ dest="$cache/$label"
 if [ -f "$dest/.complete" ]; then echo "$dest"; exit 0; fi
 mkdir -p "$cache"
 list=/etc/apt/sources.list.d/icelattice-src-$suite.sources
-if [ ! -f "$list" ]; then
+stamp="$cache/.apt-updated-$suite"
+if [ ! -f "$list" ] || [ ! -f "$stamp" ]; then
   cat > "$list" <<EOT
 Types: deb-src
 URIs: http://deb.debian.org/debian
@@ -21,13 +23,37 @@ Suites: $suite
 Components: main
 Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
 EOT
-  apt-get update -qq >&2 || apt-get update >&2
+  apt-get update -qq >&2
+  touch "$stamp"
+fi
+if [ "$spec" = newest ]; then
+  best=""
+  for v in $(apt-cache showsrc lammps | sed -n 's/^Version: //p'); do
+    if [ -z "$best" ] || dpkg --compare-versions "$v" gt "$best"; then best=$v; fi
+  done
+  [ -n "$best" ] || { echo "no LAMMPS source package known to apt" >&2; exit 1; }
+  spec="lammps=$best"
+  label=$(echo "$spec" | tr '=/:' '___')
+  dest="$cache/$label"
+  if [ -f "$dest/.complete" ]; then echo "$dest"; exit 0; fi
 fi
 work="$cache/download-$label"
 mkdir -p "$work"
 cd "$work"
 if ! ls lammps_*.orig.tar.* >/dev/null 2>&1; then
-  apt-get source --download-only -qq "$spec" >&2
+  # only the upstream tarball is needed: fetch it from the URI apt gives and
+  # check its SHA256 (fall back to apt-get source)
+  line=$(apt-get source --print-uris --download-only "$spec" 2>/dev/null | grep "\.orig\.tar" | head -n 1)
+  uri=$(echo "$line" | awk '{print $1}' | tr -d "'")
+  file=$(echo "$line" | awk '{print $2}')
+  sum=$(echo "$line" | awk '{print $4}' | sed 's/^SHA256://')
+  if [ -n "$uri" ] && command -v curl >/dev/null 2>&1 && curl -fsSL -o "$file.part" "$uri" &&
+     echo "$sum  $file.part" | sha256sum -c - >/dev/null 2>&1; then
+    mv "$file.part" "$file"
+  else
+    rm -f "$file.part"
+    apt-get source --download-only -qq "$spec" >&2
+  fi
 fi
 tarball=$(ls lammps_*.orig.tar.* | head -n 1)
 rm -rf "$dest.tmp"; mkdir -p "$dest.tmp"

@@ -1,0 +1,139 @@
+"""Small helpers for the IceLattice tests: run lmp_ice on a deck, parse what it prints.
+
+The tests are plain Python scripts (Debian's /usr/bin/python3) that exit non-zero
+on failure; ctest runs them with ICE_LMP set to build/lmp_ice.
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+LMP = os.environ.get("ICE_LMP", os.path.join(ROOT, "build", "lmp_ice"))
+MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
+
+failures = []
+
+
+def check(cond, what):
+    """Record one assertion; print it either way."""
+    print(("ok     " if cond else "FAILED ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def finish():
+    if failures:
+        print(f"{len(failures)} check(s) failed")
+        sys.exit(1)
+    print("all checks passed")
+    sys.exit(0)
+
+
+def workdir(name):
+    d = os.path.join(tempfile.gettempdir(), "icelattice-tests", name)
+    os.makedirs(d, exist_ok=True)
+    return d
+
+
+def run(deck, cwd, variables=None, np=1, timeout=600, expect_ok=True, name="in.test"):
+    """Run lmp_ice on deck text (or an existing file if deck is a path). Returns (rc, output)."""
+    if os.path.isfile(deck):
+        infile = os.path.abspath(deck)
+    else:
+        infile = os.path.join(cwd, name)
+        with open(infile, "w") as f:
+            f.write(deck)
+    cmd = [LMP, "-in", infile, "-log", "none", "-echo", "none"]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", str(k), str(v)]
+    if np > 1:
+        cmd = MPIRUN + ["-np", str(np)] + cmd
+    p = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       timeout=timeout, text=True)
+    if expect_ok and p.returncode != 0:
+        print(p.stdout[-4000:])
+        raise SystemExit(f"lmp_ice failed (rc {p.returncode}): {' '.join(cmd)}")
+    return p.returncode, p.stdout
+
+
+def values(output, key):
+    """All 'KEY name = value' pairs printed by the deck as 'KEY a = 1 b = 2'."""
+    out = {}
+    for line in output.splitlines():
+        if line.startswith(key):
+            for m in re.finditer(r"(\w+) = ([-+0-9.eEinfa]+)", line):
+                try:
+                    out[m.group(1)] = float(m.group(2))
+                except ValueError:
+                    pass
+    return out
+
+
+def thermo(output, first="Step"):
+    """Rows of every thermo block (list of dicts, floats)."""
+    rows, cols = [], None
+    for line in output.splitlines():
+        w = line.split()
+        if w and w[0] == first:
+            cols = w
+            continue
+        if cols and len(w) == len(cols):
+            try:
+                rows.append(dict(zip(cols, map(float, w))))
+                continue
+            except ValueError:
+                pass
+        if cols and (not w or not re.match(r"^[-+0-9.]", w[0])):
+            cols = None
+    return rows
+
+
+def read_columns(path):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            rows.append([float(x) for x in line.split()])
+    return rows
+
+
+# A small lattice shared by several tests: nx x ny nodes of spacing 1 m, bonded,
+# optionally jittered; variables: nx ny jitter newton k b ft seed
+LATTICE = """
+variable nx index 20
+variable ny index 16
+variable jitter index 0.15
+variable newton index on
+variable k index 1.0e9
+variable b index 0.0
+variable ft index inf
+variable seed index 4871
+units si
+dimension 2
+boundary s s p
+atom_style bond
+atom_modify map array
+comm_modify vel yes
+newton on ${newton}
+variable ay equal sqrt(3.0)
+lattice custom 1.0 a1 1.0 0.0 0.0 a2 0.0 ${ay} 0.0 a3 0.0 0.0 1.0 basis 0.0 0.0 0.0 basis 0.5 0.5 0.0
+region ice block -0.25 $(v_nx-0.25) -0.25 $(v_ny/2-0.25) -0.5 0.5 units lattice
+create_box 1 ice bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 10
+create_atoms 1 region ice
+mass 1 788.0
+special_bonds lj 0.0 1.0 1.0 coul 0.0 1.0 1.0
+pair_style zero 1.2
+pair_coeff * *
+create_bonds many all all 1 0.9 1.1
+pair_style none
+comm_modify cutoff 3.0
+neighbor 0.3 bin
+neigh_modify delay 0 every 1 check yes
+displace_atoms all random ${jitter} ${jitter} 0.0 ${seed} units box
+bond_style ice/brittle
+bond_coeff 1 ${k} ${b} ${ft}
+"""
