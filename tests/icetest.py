@@ -137,3 +137,26 @@ displace_atoms all random ${jitter} ${jitter} 0.0 ${seed} units box
 bond_style ice/brittle
 bond_coeff 1 ${k} ${b} ${ft}
 """
+
+# A fracturing run on LATTICE: bottom row fixed, top row pulled up at vpull (m/s);
+# prints the crack compute every `every` steps. Variables as LATTICE plus vpull, steps.
+FRACTURE = LATTICE + """
+variable vpull index 1.0
+variable steps index 3000
+variable every index 100
+variable ytop equal $(bound(all,ymax))-0.3
+region rtop block INF INF ${ytop} INF INF INF units box
+region rbot block INF INF INF $(bound(all,ymin)+0.3) INF INF units box
+group top region rtop
+group bot region rbot
+fix 1 all nve
+fix 2 all enforce2d
+fix ftop top setforce 0.0 0.0 0.0
+fix fbot bot setforce 0.0 0.0 0.0
+velocity top set 0.0 ${vpull} 0.0 units box
+compute cr all ice/cracks
+timestep 1.0e-4
+thermo ${every}
+thermo_style custom step atoms bonds c_cr[1] c_cr[2] c_cr[3] pe ke f_ftop[2]
+thermo_modify norm no format float %.15g lost error
+"""

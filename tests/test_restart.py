@@ -1,0 +1,72 @@
+"""Restart: N steps + write_restart + read_restart (a new process) + N steps reproduces
+a continuous 2N-step fracturing run: same broken bonds (count and crack length, which
+sums the rest lengths of the broken bonds), positions within 1e-10 relative. Bonds must
+also break after the restart, so that the restored per-bond state is exercised.
+
+Without a dashpot (b = 0) the restarted run is bit-identical. With a dashpot it cannot
+be: velocity-Verlet evaluates the dashpot force of a step with the half-step velocity
+v(n-1/2), but the setup of the run after read_restart has only v(n); that one-step
+difference is then amplified by fracture (measured: 5e-7 m after 1500 steps). The
+dashpot case is checked on an intact, strained lattice.
+"""
+import os
+from icetest import FRACTURE, check, finish, run, thermo, workdir
+
+wd = workdir("restart")
+N = 1500
+
+def load(name):
+    rows = {}
+    with open(os.path.join(wd, name)) as f:
+        lines = f.read().splitlines()
+    i = lines.index([l for l in lines if l.startswith("ITEM: ATOMS")][0])
+    for line in lines[i + 1:]:
+        w = line.split()
+        rows[int(w[0])] = [float(x) for x in w[1:]]
+    return rows
+
+
+def case(label, common, fractures):
+    dump = "write_dump all custom {} id x y vx vy modify sort id format float %.17g\n"
+
+    _, out_c = run(FRACTURE + f"run {2*N}\n" + dump.format("continuous.dump"), wd, dict(common, steps=2 * N))
+    _, out_a = run(FRACTURE + f"run {N}\nwrite_restart half.restart\n", wd, dict(common, steps=N))
+    second = f"""
+    read_restart half.restart
+    comm_modify vel yes cutoff 3.0
+    neighbor 0.3 bin
+    neigh_modify delay 0 every 1 check yes
+    fix 1 all nve
+    fix 2 all enforce2d
+    fix ftop top setforce 0.0 0.0 0.0
+    fix fbot bot setforce 0.0 0.0 0.0
+    compute cr all ice/cracks
+    thermo 50
+    thermo_style custom step atoms bonds c_cr[1] c_cr[2] c_cr[3] pe ke f_ftop[2]
+    thermo_modify norm no format float %.15g lost error
+    run {N}
+    """ + dump.format("restarted.dump")
+    _, out_b = run(second, wd, {})
+
+    rc, ra, rb = thermo(out_c), thermo(out_a), thermo(out_b)
+    end_c, mid_a, end_b = rc[-1], ra[-1], rb[-1]
+    print(f"{label}: continuous: broken {end_c['c_cr[1]']:.0f} at step {2*N} ({mid_a['c_cr[1]']:.0f} at step {N}); "
+          f"restarted: broken {end_b['c_cr[1]']:.0f}")
+    if fractures:
+        check(end_b["c_cr[1]"] > mid_a["c_cr[1]"] > 0, f"{label}: bonds break before and after the restart")
+    check(rb[0]["c_cr[1]"] == mid_a["c_cr[1]"], f"{label}: the restart restores the broken bonds")
+    check(end_b["c_cr[1]"] == end_c["c_cr[1]"], f"{label}: same number of broken bonds as the continuous run")
+    check(abs(end_b["c_cr[2]"] - end_c["c_cr[2]"]) <= 1e-12 * end_c["c_cr[2]"],
+          f"{label}: same crack length (sum of broken rest lengths): {end_b['c_cr[2]']:.15g} vs {end_c['c_cr[2]']:.15g}")
+
+
+
+    a, b = load("continuous.dump"), load("restarted.dump")
+    scale = max(abs(v) for r in a.values() for v in r[:2])
+    dmax = max(abs(a[i][k] - b[i][k]) for i in a for k in range(2))
+    check(set(a) == set(b), f"{label}: same {len(a)} atoms")
+    check(dmax <= 1e-10 * scale, f"{label}: positions agree: max difference {dmax:.3e} m (size {scale:.1f} m)")
+
+case("b = 0, fracturing", {"jitter": 0.15, "b": 0.0, "ft": 3.0e5, "vpull": 0.3, "every": 50}, True)
+case("b = 2.8e4, intact", {"jitter": 0.15, "b": 2.8e4, "ft": "inf", "vpull": 0.3, "every": 50}, False)
+finish()
