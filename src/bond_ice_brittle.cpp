@@ -46,26 +46,34 @@ void BondIceBrittle::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
+  const int nbondlist = neighbor->nbondlist;
+  if (nbondlist == 0) return;
+
+  // LAMMPS allocates its per-atom and bond-list arrays contiguously: index
+  // them from the first row (x[i][d] == xx[3*i+d]) and save a pointer load per access
+  const double *__restrict const xx = atom->x[0];
+  const double *__restrict const vv = atom->v[0];
+  double *__restrict const ff = atom->f[0];
+  const int *__restrict const bondlist = neighbor->bondlist[0];
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
-  int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
-  const double *const kk = k, *const bb = b, *const ftt = ft;
-  const double *const r0 = state->r0_list();
-  const unsigned char *const status = state->status_list();
+  const double *__restrict const kk = k;
+  const double *__restrict const bb = b;
+  const double *__restrict const ftt = ft;
+  const double *__restrict const r0 = state->r0_list();
+  const unsigned char *const status = state->status_list();    // set() writes it
 
   for (int n = 0; n < nbondlist; n++) {
-    const int i1 = bondlist[n][0];
-    const int i2 = bondlist[n][1];
-    const int type = bondlist[n][2];
+    const int i1 = bondlist[3 * n];
+    const int i2 = bondlist[3 * n + 1];
+    const int type = bondlist[3 * n + 2];
     if (type <= 0) continue;    // bond turned off by another command
 
-    const double delx = x[i1][0] - x[i2][0];
-    const double dely = x[i1][1] - x[i2][1];
-    const double delz = x[i1][2] - x[i2][2];
+    const double *__restrict const x1 = xx + 3 * i1;
+    const double *__restrict const x2 = xx + 3 * i2;
+    const double delx = x1[0] - x2[0];
+    const double dely = x1[1] - x2[1];
+    const double delz = x1[2] - x2[2];
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
     const double rinv = (r > 0.0) ? 1.0 / r : 0.0;    // coincident nodes: no direction, no force
 
@@ -73,10 +81,12 @@ void BondIceBrittle::compute(int eflag, int vflag)
 
     // spring plus dashpot, tension positive; dr/dt = (x1 - x2).(v1 - v2) / r
     double fs = kk[type] * dr;
-    if (bb[type] != 0.0)
+    if (bb[type] != 0.0) {
+      const double *__restrict const v1 = vv + 3 * i1;
+      const double *__restrict const v2 = vv + 3 * i2;
       fs += bb[type] * rinv *
-          (delx * (v[i1][0] - v[i2][0]) + dely * (v[i1][1] - v[i2][1]) +
-           delz * (v[i1][2] - v[i2][2]));
+          (delx * (v1[0] - v2[0]) + dely * (v1[1] - v2[1]) + delz * (v1[2] - v2[2]));
+    }
 
     bool intact = status[n] == State::INTACT;
     if (intact && fs > ftt[type]) {
@@ -87,14 +97,16 @@ void BondIceBrittle::compute(int eflag, int vflag)
 
     const double fbond = -fs * rinv;
     if (newton_bond || i1 < nlocal) {
-      f[i1][0] += delx * fbond;
-      f[i1][1] += dely * fbond;
-      f[i1][2] += delz * fbond;
+      double *__restrict const f1 = ff + 3 * i1;
+      f1[0] += delx * fbond;
+      f1[1] += dely * fbond;
+      f1[2] += delz * fbond;
     }
     if (newton_bond || i2 < nlocal) {
-      f[i2][0] -= delx * fbond;
-      f[i2][1] -= dely * fbond;
-      f[i2][2] -= delz * fbond;
+      double *__restrict const f2 = ff + 3 * i2;
+      f2[0] -= delx * fbond;
+      f2[1] -= dely * fbond;
+      f2[2] -= delz * fbond;
     }
     if (evflag) {
       const double ebond = (intact || dr < 0.0) ? 0.5 * kk[type] * dr * dr : 0.0;

@@ -69,10 +69,10 @@ void ComputeIceCracks::compute_vector()
       const tagint jtag = bond_atom[i][m];
       // with newton_bond off both atoms list the bond: count it once, at the lower tag
       if (!newton_bond && tag[i] > jtag) continue;
+      // a partner beyond the ghost cutoff (a broken bond whose atoms drifted
+      // apart) is not here to ask: the bond counts with its local atom's group
       const int j = atom->map(jtag);
-      if (j < 0)
-        error->one(FLERR, "Compute ice/cracks: bond atom {} of atom {} is missing", jtag, tag[i]);
-      if (!(mask[j] & groupbit)) continue;
+      if (j >= 0 && !(mask[j] & groupbit)) continue;
       const double *s = state ? state->find(i, jtag) : nullptr;
       if (s && s[FixIceBondState::STATUS] == FixIceBondState::BROKEN) {
         const double r0 = s[FixIceBondState::R0];

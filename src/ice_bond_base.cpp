@@ -10,6 +10,8 @@
 #include "error.h"
 #include "fix_ice_bond_state.h"
 #include "modify.h"
+#include "output.h"
+#include "thermo.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -36,6 +38,18 @@ void IceBondBase::init_style()
                "Bond style {} with a dashpot (b > 0) needs the velocities of ghost atoms: "
                "add 'comm_modify vel yes' to the input",
                style_name);
+
+  // A broken bond stays in the bond lists (it carries compression if its atoms meet
+  // again), also when its atoms drift apart beyond the ghost-atom cutoff: such a
+  // bond carries no force, so LAMMPS may drop it from the bond list of a step
+  // instead of stopping with "Bond atoms missing".
+  if (output->thermo && output->thermo->lostbond == Thermo::ERROR) {
+    output->thermo->lostbond = Thermo::IGNORE;
+    if (comm->me == 0)
+      utils::logmesg(lmp, "Bond style {}: thermo_modify lost/bond set to ignore: broken bonds "
+                          "whose atoms drift beyond the ghost cutoff carry no force\n",
+                     style_name);
+  }
 
   int ifix = modify->find_fix(STATE_FIX_ID);
   if (ifix < 0) {

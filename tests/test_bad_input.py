@@ -1,0 +1,43 @@
+"""Bad input stops with a LAMMPS ERROR that names the command and the argument, a
+non-zero exit status, and no crash (no signal, no MPI abort from a segfault)."""
+from icetest import check, finish, run, workdir
+
+BASE = """
+units si
+dimension 2
+boundary f f p
+atom_style {style}
+region box block -5 5 -5 5 -0.5 0.5
+create_box 1 box {bondtypes}
+create_atoms 1 single 0.0 0.0 0.0 units box
+create_atoms 1 single 1.0 0.0 0.0 units box
+mass 1 1.0
+"""
+BOND = BASE.format(style="bond", bondtypes="bond/types 1 extra/bond/per/atom 1") + "create_bonds single/bond 1 1 2\n"
+cases = [
+    ("too few arguments", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0\n", ["bond_coeff", "ice/brittle", "k b Ft"]),
+    ("too many arguments", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0 1e5 7\n", ["bond_coeff", "ice/brittle"]),
+    ("negative k", BOND + "bond_style ice/brittle\nbond_coeff 1 -1e9 0 1e5\n", ["Bond_coeff ice/brittle", "k must be >= 0"]),
+    ("negative b", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 -3 1e5\n", ["Bond_coeff ice/brittle", "b must be >= 0"]),
+    ("negative Ft", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0 -1e5\n", ["Bond_coeff ice/brittle", "Ft must be >= 0"]),
+    ("k not a number", BOND + "bond_style ice/brittle\nbond_coeff 1 stiff 0 1e5\n", ["Bond_coeff ice/brittle", "k must be a number", "stiff"]),
+    ("Ft not a number", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0 strong\n", ["Bond_coeff ice/brittle", "Ft must be a number", "strong"]),
+    ("k = nan", BOND + "bond_style ice/brittle\nbond_coeff 1 nan 0 1e5\n", ["Bond_coeff ice/brittle", "k must be a number"]),
+    ("k = inf", BOND + "bond_style ice/brittle\nbond_coeff 1 inf 0 1e5\n", ["Bond_coeff ice/brittle", "k must be a number"]),
+    ("bond type that does not exist", BOND + "bond_style ice/brittle\nbond_coeff 3 1e9 0 1e5\n", ["Bond_coeff ice/brittle", "bond type 3 does not exist"]),
+    ("bond type 0", BOND + "bond_style ice/brittle\nbond_coeff 0 1e9 0 1e5\n", ["Bond_coeff ice/brittle", "bond type 0 does not exist"]),
+    ("dashpot without ghost velocities", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 1e3 1e5\nrun 1\n", ["ice/brittle", "comm_modify vel yes"]),
+    ("no coefficients", BOND + "bond_style ice/brittle\nrun 1\n", ["Bond coeffs"]),
+    ("atom style without bonds", BASE.format(style="atomic", bondtypes="") + "bond_style ice/brittle\n", ["Bond_style", "no bonds"]),
+    ("compute ice/cracks with an argument", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0 1e5\ncompute c all ice/cracks 5\n", ["compute ice/cracks", "no arguments"]),
+    ("compute ice/cracks without bonds", BASE.format(style="atomic", bondtypes="") + "compute c all ice/cracks\n", ["ice/cracks", "bonds"]),
+]
+wd = workdir("bad_input")
+for label, deck, words in cases:
+    rc, out = run(deck, wd, expect_ok=False, timeout=60)
+    err = [l for l in out.splitlines() if l.startswith("ERROR")]
+    msg = err[0] if err else "(no ERROR line)"
+    crashed = rc < 0 or "Segmentation" in out or "signal" in out.lower()
+    named = all(w.lower() in msg.lower() for w in words)
+    check(rc != 0 and not crashed and err and named, f"{label}: rc {rc}, {msg}")
+finish()
