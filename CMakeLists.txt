@@ -69,6 +69,7 @@ message(STATUS "IceLattice: LAMMPS headers ${LAMMPS_SOURCE_DIR} (${_ver})")
 # --- the styles ---------------------------------------------------------------
 set(ICELATTICE_STYLE_SOURCES
   src/bond_ice_brittle.cpp
+  src/bond_ice_viscoelastic.cpp
   src/compute_ice_cracks.cpp
   src/fix_ice_bond_state.cpp
   src/ice_bond_base.cpp

@@ -32,7 +32,9 @@ namespace LAMMPS_NS {
 class FixIceBondState : public Fix {
  public:
   // value indices shared by the IceLattice bond styles
-  enum { R0 = 0, STATUS = 1, DELTA_V = 2 };
+  // (DELTA_V: viscous elongation at the end of the last step computed,
+  //  DELTA_V_OLD: at its start; ice/viscoelastic)
+  enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3 };
   // STATUS values
   enum { UNSET = 0, INTACT = 1, BROKEN = 2 };
 

@@ -10,12 +10,15 @@
 #define ICELATTICE_STYLES_H
 
 #include "bond_ice_brittle.h"
+#include "bond_ice_viscoelastic.h"
 #include "compute_ice_cracks.h"
 #include "fix_ice_bond_state.h"
 
 // ICE_BOND / ICE_FIX / ICE_COMPUTE (style name, class, one-line description)
 #define ICELATTICE_STYLES                                                                 \
   ICE_BOND("ice/brittle", LAMMPS_NS::BondIceBrittle, "brittle spring-dashpot ice element") \
+  ICE_BOND("ice/viscoelastic", LAMMPS_NS::BondIceViscoelastic,                              \
+           "spring in series with a Glen's-law dashpot")                                     \
   ICE_FIX("ice/bond/state", LAMMPS_NS::FixIceBondState, "per-bond state of ice bonds")     \
   ICE_COMPUTE("ice/cracks", LAMMPS_NS::ComputeIceCracks, "broken bonds and crack length")
 

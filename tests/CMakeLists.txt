@@ -18,3 +18,10 @@ set_tests_properties(mpi PROPERTIES PROCESSORS 2)
 add_test(NAME compile_lammps2025
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/compile_lammps2025.sh ${CMAKE_BINARY_DIR}/lammps2025-check)
 set_tests_properties(compile_lammps2025 PROPERTIES TIMEOUT 900)
+
+# the implicit Maxwell-Glen step of ice/viscoelastic, tested directly (GoogleTest)
+find_package(GTest REQUIRED)
+add_executable(test_glen_solver test_glen_solver.cpp)
+target_include_directories(test_glen_solver PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(test_glen_solver PRIVATE GTest::gtest_main)
+add_test(NAME glen_solver COMMAND test_glen_solver)

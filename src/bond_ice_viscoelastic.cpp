@@ -1,0 +1,227 @@
+/* ----------------------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+
+   Visco-elastic normal element of Sayed & Timco (1998): a linear spring k
+   in series with a Glen's-law dashpot F = B (d delta_v/dt)^(1/n). Each step
+   the viscous part delta_v of the elongation r - r0 is advanced implicitly
+   (ice_glen_solver.h), so that spring and dashpot carry the same force at
+   the end of the step: stable for every dt, k and B. The element breaks in
+   the step in which its force exceeds Ft; broken, it acts like a broken
+   brittle element with its spring alone: F = min(0, k (r - r0)) while r < r0.
+------------------------------------------------------------------------- */
+
+#include "bond_ice_viscoelastic.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_ice_bond_state.h"
+#include "force.h"
+#include "ice_glen_solver.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+using State = FixIceBondState;
+
+BondIceViscoelastic::BondIceViscoelastic(LAMMPS *lmp) :
+    IceBondBase(lmp), k(nullptr), B(nullptr), nexp(nullptr), ft(nullptr), laststep(-1)
+{
+  style_name = "ice/viscoelastic";
+  writedata = 1;
+}
+
+BondIceViscoelastic::~BondIceViscoelastic()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(k);
+    memory->destroy(B);
+    memory->destroy(nexp);
+    memory->destroy(ft);
+  }
+}
+
+void BondIceViscoelastic::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **f = atom->f;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const double *const r0 = state->r0_list();
+  const unsigned char *const status = state->status_list();
+  const double *const sbase = state->base();
+  const int *const soff = state->offset();
+  const double dt = update->dt;
+
+  // a new step starts from the viscous elongation at the end of the previous
+  // one; a second call for the same step (the setup of a following run, or
+  // after read_restart) starts again from the same value
+  const bool newstep = update->ntimestep != laststep;
+  laststep = update->ntimestep;
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int i1 = bondlist[n][0];
+    const int i2 = bondlist[n][1];
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;    // bond turned off by another command
+
+    const double delx = x[i1][0] - x[i2][0];
+    const double dely = x[i1][1] - x[i2][1];
+    const double delz = x[i1][2] - x[i2][2];
+    const double r = sqrt(delx * delx + dely * dely + delz * delz);
+    const double delta = r - r0[n];
+
+    bool intact = status[n] == State::INTACT;
+    double fs = 0.0;    // tension positive
+    double ebond = 0.0;
+    if (intact) {
+      const double *s = sbase + soff[n];
+      if (newstep) state->set(n, State::DELTA_V_OLD, s[State::DELTA_V]);
+      const auto step =
+          IceLattice::maxwell_glen_step(k[type], B[type], nexp[type], dt, delta, s[State::DELTA_V_OLD]);
+      fs = step.force;
+      if (fs > ft[type]) {
+        state->set(n, State::STATUS, State::BROKEN);
+        intact = false;
+      } else {
+        state->set(n, State::DELTA_V, step.dv);
+        ebond = 0.5 * fs * fs / k[type];    // energy stored in the spring
+      }
+    }
+    if (!intact) {    // the spring alone, compression only
+      fs = (delta < 0.0) ? k[type] * delta : 0.0;
+      ebond = 0.5 * k[type] * delta * delta * (delta < 0.0);
+    }
+
+    const double fbond = (r > 0.0) ? -fs / r : 0.0;
+    if (newton_bond || i1 < nlocal) {
+      f[i1][0] += delx * fbond;
+      f[i1][1] += dely * fbond;
+      f[i1][2] += delz * fbond;
+    }
+    if (newton_bond || i2 < nlocal) {
+      f[i2][0] -= delx * fbond;
+      f[i2][1] -= dely * fbond;
+      f[i2][2] -= delz * fbond;
+    }
+    if (evflag) ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+  }
+}
+
+void BondIceViscoelastic::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->nbondtypes + 1;
+  memory->create(k, np1, "bond:k");
+  memory->create(B, np1, "bond:B");
+  memory->create(nexp, np1, "bond:n");
+  memory->create(ft, np1, "bond:ft");
+  memory->create(setflag, np1, "bond:setflag");
+  for (int i = 1; i < np1; i++) setflag[i] = 0;
+}
+
+/* bond_coeff T k B n Ft */
+
+void BondIceViscoelastic::coeff(int narg, char **arg)
+{
+  bad_count(narg, 5, "bond_coeff T k B n Ft");
+  if (!allocated) allocate();
+  int ilo, ihi;
+  check_type_range(arg[0], ilo, ihi);
+  const double k_one = parse_positive("k", arg[1]);
+  const double B_one = parse_positive("B", arg[2]);
+  const double n_one = parse_positive("n", arg[3]);
+  const double ft_one = parse_strength(arg[4]);
+
+  for (int i = ilo; i <= ihi; i++) {
+    k[i] = k_one;
+    B[i] = B_one;
+    nexp[i] = n_one;
+    ft[i] = ft_one;
+    setflag[i] = 1;
+  }
+}
+
+void BondIceViscoelastic::write_restart(FILE *fp)
+{
+  fwrite(&k[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&B[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&nexp[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&ft[1], sizeof(double), atom->nbondtypes, fp);
+}
+
+void BondIceViscoelastic::read_restart(FILE *fp)
+{
+  allocate();
+  double *arrays[4] = {k, B, nexp, ft};
+  for (auto a : arrays) {
+    if (comm->me == 0) utils::sfread(FLERR, &a[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+    MPI_Bcast(&a[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  }
+  for (int i = 1; i <= atom->nbondtypes; i++) setflag[i] = 1;
+}
+
+void BondIceViscoelastic::write_restart_settings(FILE *fp)
+{
+  fwrite(&laststep, sizeof(bigint), 1, fp);
+}
+
+void BondIceViscoelastic::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &laststep, sizeof(bigint), 1, fp, nullptr, error);
+  MPI_Bcast(&laststep, 1, MPI_LMP_BIGINT, 0, world);
+}
+
+void BondIceViscoelastic::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    if (std::isinf(ft[i]))
+      fprintf(fp, "%d %.15g %.15g %.15g inf\n", i, k[i], B[i], nexp[i]);
+    else
+      fprintf(fp, "%d %.15g %.15g %.15g %.15g\n", i, k[i], B[i], nexp[i], ft[i]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   force and energy of the bond i-j with its stored viscous elongation (the
+   spring's force at the end of the last step); never changes the state
+------------------------------------------------------------------------- */
+
+double BondIceViscoelastic::single(int type, double rsq, int i, int j, double &fforce)
+{
+  fforce = 0.0;
+  if (type <= 0) return 0.0;
+  const double r = sqrt(rsq);
+  const double *s = bond_state(i, j);
+  if (!s || s[State::STATUS] == State::UNSET) return 0.0;
+  const double delta = r - s[State::R0];
+  double fs;
+  if (s[State::STATUS] == State::INTACT)
+    fs = k[type] * (delta - s[State::DELTA_V]);
+  else
+    fs = (delta < 0.0) ? k[type] * delta : 0.0;
+  fforce = (r > 0.0) ? -fs / r : 0.0;
+  return 0.5 * fs * fs / k[type];
+}
+
+void *BondIceViscoelastic::extract(const char *str, int &dim)
+{
+  dim = 1;
+  if (strcmp(str, "k") == 0) return (void *) k;
+  if (strcmp(str, "B") == 0) return (void *) B;
+  if (strcmp(str, "n") == 0) return (void *) nexp;
+  if (strcmp(str, "Ft") == 0) return (void *) ft;
+  return nullptr;
+}

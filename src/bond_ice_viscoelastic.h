@@ -1,0 +1,43 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(ice/viscoelastic,BondIceViscoelastic);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_ICE_VISCOELASTIC_H
+#define LMP_BOND_ICE_VISCOELASTIC_H
+
+#include "ice_bond_base.h"
+
+namespace LAMMPS_NS {
+
+class BondIceViscoelastic : public IceBondBase {
+ public:
+  BondIceViscoelastic(class LAMMPS *);
+  ~BondIceViscoelastic() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  void *extract(const char *, int &) override;
+
+ protected:
+  double *k, *B, *nexp, *ft;    // spring (N/m), dashpot B, Glen exponent n, strength (N)
+  bigint laststep;               // the step whose end the stored delta_v belongs to
+
+  void allocate();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
