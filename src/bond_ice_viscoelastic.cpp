@@ -156,6 +156,7 @@ void BondIceViscoelastic::coeff(int narg, char **arg)
 
 void BondIceViscoelastic::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   fwrite(&k[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&B[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&nexp[1], sizeof(double), atom->nbondtypes, fp);
@@ -164,6 +165,7 @@ void BondIceViscoelastic::write_restart(FILE *fp)
 
 void BondIceViscoelastic::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   double *arrays[4] = {k, B, nexp, ft};
   for (auto a : arrays) {

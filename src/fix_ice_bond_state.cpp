@@ -52,7 +52,7 @@ FixIceBondState::~FixIceBondState()
 
 int FixIceBondState::setmask()
 {
-  return POST_NEIGHBOR;
+  return POST_NEIGHBOR | MIN_POST_NEIGHBOR;
 }
 
 void FixIceBondState::init()
@@ -67,6 +67,16 @@ void FixIceBondState::setup_post_neighbor()
 }
 
 void FixIceBondState::post_neighbor()
+{
+  map_bondlist();
+}
+
+void FixIceBondState::min_setup(int /*vflag*/)
+{
+  map_bondlist();
+}
+
+void FixIceBondState::min_post_neighbor()
 {
   map_bondlist();
 }
@@ -128,6 +138,21 @@ void FixIceBondState::map_bondlist()
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
   double **x = atom->x;
+
+  // an intact bond whose partner is beyond the ghost cutoff would be dropped from
+  // the bond list silently (the bond styles set lost/bond ignore for broken ones)
+  int **bond_type = atom->bond_type;
+  for (int i = 0; i < nlocal; i++)
+    for (int m = 0; m < num_bond[i]; m++) {
+      if (bond_type[i][m] <= 0 || atom->map(bond_atom[i][m]) >= 0) continue;
+      const double *v = find(i, bond_atom[i][m]);
+      if (!v || v[STATUS] != BROKEN)
+        error->one(FLERR,
+                   "Fix ice/bond/state: the atoms of intact bond {}-{} are farther apart than the "
+                   "ghost-atom cutoff; increase it with comm_modify cutoff (or the time step is "
+                   "too large and the lattice blew up)",
+                   tag[i], bond_atom[i][m]);
+    }
 
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0];

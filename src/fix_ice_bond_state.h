@@ -44,6 +44,8 @@ class FixIceBondState : public Fix {
   void init() override;
   void setup_post_neighbor() override;
   void post_neighbor() override;
+  void min_setup(int) override;
+  void min_post_neighbor() override;
 
   double memory_usage() override;
   void grow_arrays(int) override;

@@ -102,7 +102,9 @@ double IceBondBase::parse_nonneg(const char *what, const char *arg)
 
 double IceBondBase::parse_positive(const char *what, const char *arg)
 {
-  double value = parse_nonneg(what, arg);
+  double value;
+  if (!parse_double(arg, value) || std::isinf(value))
+    error->all(FLERR, "Bond_coeff {}: {} must be a number, got '{}'", style_name, what, arg);
   if (value <= 0.0)
     error->all(FLERR, "Bond_coeff {}: {} must be > 0, got {}", style_name, what, arg);
   return value;

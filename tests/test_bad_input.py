@@ -32,6 +32,17 @@ cases = [
     ("compute ice/cracks with an argument", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0 1e5\ncompute c all ice/cracks 5\n", ["compute ice/cracks", "no arguments"]),
     ("compute ice/cracks without bonds", BASE.format(style="atomic", bondtypes="") + "compute c all ice/cracks\n", ["ice/cracks", "bonds"]),
 ]
+VE = BOND + "bond_style ice/viscoelastic\n"
+cases += [
+    ("viscoelastic: too few arguments", VE + "bond_coeff 1 1e9 1.9e7 3\n", ["bond_coeff", "ice/viscoelastic", "k B n Ft"]),
+    ("viscoelastic: n = 0", VE + "bond_coeff 1 1e9 1.9e7 0 inf\n", ["Bond_coeff ice/viscoelastic", "n must be > 0"]),
+    ("viscoelastic: n < 0", VE + "bond_coeff 1 1e9 1.9e7 -3 inf\n", ["Bond_coeff ice/viscoelastic", "n must be > 0"]),
+    ("viscoelastic: B = 0", VE + "bond_coeff 1 1e9 0 3 inf\n", ["Bond_coeff ice/viscoelastic", "B must be > 0"]),
+    ("viscoelastic: B < 0", VE + "bond_coeff 1 1e9 -1.9e7 3 inf\n", ["Bond_coeff ice/viscoelastic", "B must be > 0"]),
+    ("viscoelastic: k = 0", VE + "bond_coeff 1 0 1.9e7 3 inf\n", ["Bond_coeff ice/viscoelastic", "k must be > 0"]),
+    ("viscoelastic: negative Ft", VE + "bond_coeff 1 1e9 1.9e7 3 -5\n", ["Bond_coeff ice/viscoelastic", "Ft must be >= 0"]),
+    ("viscoelastic: type that does not exist", VE + "bond_coeff 2 1e9 1.9e7 3 inf\n", ["Bond_coeff ice/viscoelastic", "bond type 2 does not exist"]),
+]
 wd = workdir("bad_input")
 for label, deck, words in cases:
     rc, out = run(deck, wd, expect_ok=False, timeout=60)
