@@ -71,6 +71,7 @@ set(ICELATTICE_STYLE_SOURCES
   src/bond_ice_brittle.cpp
   src/bond_ice_viscoelastic.cpp
   src/compute_ice_cracks.cpp
+  src/compute_ice_energy.cpp
   src/fix_ice_bond_state.cpp
   src/ice_bond_base.cpp
   src/icelattice_register.cpp

@@ -8,7 +8,8 @@
    (ice_glen_solver.h), so that spring and dashpot carry the same force at
    the end of the step: stable for every dt, k and B. The element breaks in
    the step in which its force exceeds Ft; broken, it acts like a broken
-   brittle element with its spring alone: F = min(0, k (r - r0)) while r < r0.
+   brittle element with its spring alone: F = min(0, k (r - r0 - delta_v))
+   with delta_v frozen at breaking (the creep it had stays).
 ------------------------------------------------------------------------- */
 
 #include "bond_ice_viscoelastic.h"
@@ -32,7 +33,7 @@ using namespace LAMMPS_NS;
 using State = FixIceBondState;
 
 BondIceViscoelastic::BondIceViscoelastic(LAMMPS *lmp) :
-    IceBondBase(lmp), k(nullptr), B(nullptr), nexp(nullptr), ft(nullptr), laststep(-1)
+    IceBondBase(lmp), k(nullptr), B(nullptr), nexp(nullptr), ft(nullptr)
 {
   style_name = "ice/viscoelastic";
   writedata = 1;
@@ -63,13 +64,12 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
   const unsigned char *const status = state->status_list();
   const double *const sbase = state->base();
   const int *const soff = state->offset();
-  const double dt = update->dt;
-
   // a new step starts from the viscous elongation at the end of the previous
   // one; a second call for the same step (the setup of a following run, or
   // after read_restart) starts again from the same value
-  const bool newstep = update->ntimestep != laststep;
-  laststep = update->ntimestep;
+  bool newstep;
+  const double dt = step_dt(newstep);
+  const bool tally = tally_energy && newstep;
 
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0];
@@ -92,17 +92,21 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
       const auto step =
           IceLattice::maxwell_glen_step(k[type], B[type], nexp[type], dt, delta, s[State::DELTA_V_OLD]);
       fs = step.force;
-      if (fs > ft[type]) {
+      state->set(n, State::DELTA_V, step.dv);
+      // the dashpot's work in this step: its force times its elongation
+      if (tally) state->add_energy(n, State::E_DAMP, fs * (step.dv - s[State::DELTA_V_OLD]));
+      ebond = 0.5 * fs * fs / k[type];    // energy stored in the spring
+      if (fs > ft[type]) {    // breaks at the end of the step: its spring lets go
         state->set(n, State::STATUS, State::BROKEN);
         intact = false;
-      } else {
-        state->set(n, State::DELTA_V, step.dv);
-        ebond = 0.5 * fs * fs / k[type];    // energy stored in the spring
+        if (tally_energy) state->add_energy(n, State::E_BREAK, ebond);
       }
     }
-    if (!intact) {    // the spring alone, compression only
-      fs = (delta < 0.0) ? k[type] * delta : 0.0;
-      ebond = 0.5 * k[type] * delta * delta * (delta < 0.0);
+    if (!intact) {
+      // the spring alone, on its own elongation (delta_v frozen), compression only
+      const double e = delta - sbase[soff[n] + State::DELTA_V];
+      fs = (e < 0.0) ? k[type] * e : 0.0;
+      ebond = 0.5 * fs * fs / k[type];
     }
 
     const double fbond = (r > 0.0) ? -fs / r : 0.0;
@@ -156,7 +160,7 @@ void BondIceViscoelastic::coeff(int narg, char **arg)
 
 void BondIceViscoelastic::write_restart(FILE *fp)
 {
-  write_restart_settings(fp);
+  write_step(fp);
   fwrite(&k[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&B[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&nexp[1], sizeof(double), atom->nbondtypes, fp);
@@ -165,7 +169,7 @@ void BondIceViscoelastic::write_restart(FILE *fp)
 
 void BondIceViscoelastic::read_restart(FILE *fp)
 {
-  read_restart_settings(fp);
+  read_step(fp);
   allocate();
   double *arrays[4] = {k, B, nexp, ft};
   for (auto a : arrays) {
@@ -173,17 +177,6 @@ void BondIceViscoelastic::read_restart(FILE *fp)
     MPI_Bcast(&a[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   }
   for (int i = 1; i <= atom->nbondtypes; i++) setflag[i] = 1;
-}
-
-void BondIceViscoelastic::write_restart_settings(FILE *fp)
-{
-  fwrite(&laststep, sizeof(bigint), 1, fp);
-}
-
-void BondIceViscoelastic::read_restart_settings(FILE *fp)
-{
-  if (comm->me == 0) utils::sfread(FLERR, &laststep, sizeof(bigint), 1, fp, nullptr, error);
-  MPI_Bcast(&laststep, 1, MPI_LMP_BIGINT, 0, world);
 }
 
 void BondIceViscoelastic::write_data(FILE *fp)
@@ -209,11 +202,9 @@ double BondIceViscoelastic::single(int type, double rsq, int i, int j, double &f
   const double *s = bond_state(i, j);
   if (!s || s[State::STATUS] == State::UNSET) return 0.0;
   const double delta = r - s[State::R0];
-  double fs;
-  if (s[State::STATUS] == State::INTACT)
-    fs = k[type] * (delta - s[State::DELTA_V]);
-  else
-    fs = (delta < 0.0) ? k[type] * delta : 0.0;
+  const double e = delta - s[State::DELTA_V];    // the spring's elongation
+  double fs = k[type] * e;
+  if (s[State::STATUS] != State::INTACT && e >= 0.0) fs = 0.0;    // broken: compression only
   fforce = (r > 0.0) ? -fs / r : 0.0;
   return 0.5 * fs * fs / k[type];
 }

@@ -24,15 +24,12 @@ class BondIceViscoelastic : public IceBondBase {
   void coeff(int, char **) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
-  void write_restart_settings(FILE *) override;
-  void read_restart_settings(FILE *) override;
   void write_data(FILE *) override;
   double single(int, double, int, int, double &) override;
   void *extract(const char *, int &) override;
 
  protected:
   double *k, *B, *nexp, *ft;    // spring (N/m), dashpot B, Glen exponent n, strength (N)
-  bigint laststep;               // the step whose end the stored delta_v belongs to
 
   void allocate();
 };

@@ -21,7 +21,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr)
+    Fix(lmp, narg, arg), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr)
 {
   if (narg != 4) error->all(FLERR, "Illegal fix ice/bond/state command: expected 1 argument (nvalues)");
   nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -30,9 +30,14 @@ FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix ice/bond/state requires an atom style with bonds (e.g. atom_style bond)");
 
   stride = 1 + nvalues;
-  width = MAX(1, atom->bond_per_atom) * stride;
+  nslot = MAX(1, atom->bond_per_atom);
+  width = nslot * stride + NENERGY;
   restart_peratom = 1;
   create_attribute = 1;
+  // per-atom output: energy dissipated by the atom's bonds (dashpots, breaking)
+  peratom_flag = 1;
+  size_peratom_cols = NENERGY;
+  peratom_freq = 1;
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -48,6 +53,7 @@ FixIceBondState::~FixIceBondState()
   memory->destroy(off2);
   memory->destroy(r0c);
   memory->destroy(statusc);
+  memory->destroy(split);
 }
 
 int FixIceBondState::setmask()
@@ -57,7 +63,7 @@ int FixIceBondState::setmask()
 
 void FixIceBondState::init()
 {
-  if (MAX(1, atom->bond_per_atom) * stride != width)
+  if (MAX(1, atom->bond_per_atom) != nslot)
     error->all(FLERR, "Fix ice/bond/state: bonds per atom changed after the fix was created");
 }
 
@@ -94,7 +100,6 @@ int FixIceBondState::attach(int i, int m, tagint jtag)
   if (block[0] != want) {
     // the bond's state may sit in another slot (bonds were removed or reordered)
     int found = -1;
-    const int nslot = width / stride;
     for (int mm = 0; mm < nslot; mm++)
       if (s[mm * stride] == want) {
         found = mm;
@@ -126,6 +131,8 @@ void FixIceBondState::map_bondlist()
     memory->destroy(off2);
     memory->destroy(r0c);
     memory->destroy(statusc);
+    memory->destroy(split);
+    memory->create(split, maxlist, "ice/bond/state:split");
     memory->create(off1, maxlist, "ice/bond/state:off1");
     memory->create(off2, maxlist, "ice/bond/state:off2");
     memory->create(r0c, maxlist, "ice/bond/state:r0");
@@ -158,6 +165,7 @@ void FixIceBondState::map_bondlist()
     const int i1 = bondlist[n][0];
     const int i2 = bondlist[n][1];
     off1[n] = off2[n] = -1;
+    split[n] = (!newton_bond && i2 >= nlocal) ? 1 : 0;
     for (int m = 0; m < num_bond[i1]; m++)
       if (bond_atom[i1][m] == tag[i2]) {
         off1[n] = attach(i1, m, tag[i2]);
@@ -191,7 +199,6 @@ void FixIceBondState::map_bondlist()
 double *FixIceBondState::find(int i, tagint jtag) const
 {
   if (i < 0 || i >= atom->nlocal) return nullptr;
-  const int nslot = width / stride;
   for (int m = 0; m < nslot; m++)
     if (state[i][m * stride] == (double) jtag) return state[i] + m * stride + 1;
   return nullptr;
@@ -199,12 +206,15 @@ double *FixIceBondState::find(int i, tagint jtag) const
 
 double FixIceBondState::memory_usage()
 {
-  return (double) atom->nmax * width * sizeof(double) + maxlist * (2.0 * sizeof(int) + sizeof(double) + 1.0);
+  return (double) atom->nmax * width * sizeof(double) + maxlist * (2.0 * sizeof(int) + sizeof(double) + 2.0);
 }
 
 void FixIceBondState::grow_arrays(int nmax)
 {
   memory->grow(state, nmax, width, "ice/bond/state:state");
+  energy_rows.resize(nmax);
+  for (int i = 0; i < nmax; i++) energy_rows[i] = state[i] + nslot * stride;
+  array_atom = energy_rows.data();
   for (int i = nmax_state; i < nmax; i++) set_arrays(i);
   nmax_state = nmax;
 }
@@ -233,11 +243,12 @@ int FixIceBondState::unpack_exchange(int nlocal, double *buf)
 
 int FixIceBondState::pack_restart(int i, double *buf)
 {
-  // [0] length of this record, [1] stride, then the blocks of all slots
-  buf[0] = width + 2;
+  // [0] length of this record, [1] stride, [2] slots, then the row
+  buf[0] = width + 3;
   buf[1] = stride;
-  for (int k = 0; k < width; k++) buf[k + 2] = state[i][k];
-  return width + 2;
+  buf[2] = nslot;
+  for (int k = 0; k < width; k++) buf[k + 3] = state[i][k];
+  return width + 3;
 }
 
 void FixIceBondState::unpack_restart(int nlocal, int nth)
@@ -245,23 +256,24 @@ void FixIceBondState::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  const int count = static_cast<int>(extra[nlocal][m]) - 2;
   const int oldstride = MAX(1, static_cast<int>(extra[nlocal][m + 1]));
-  const double *buf = &extra[nlocal][m + 2];
+  const int oldnslot = static_cast<int>(extra[nlocal][m + 2]);
+  const double *buf = &extra[nlocal][m + 3];
   for (int k = 0; k < width; k++) state[nlocal][k] = 0.0;
   // slot by slot, so that a restart written with another nvalues still reads
-  const int nslot = MIN(width / stride, count / oldstride);
-  for (int s = 0; s < nslot; s++)
+  for (int s = 0; s < MIN(nslot, oldnslot); s++)
     for (int k = 0; k < MIN(stride, oldstride); k++)
       state[nlocal][s * stride + k] = buf[s * oldstride + k];
+  for (int k = 0; k < NENERGY; k++)
+    state[nlocal][nslot * stride + k] = buf[oldnslot * oldstride + k];
 }
 
 int FixIceBondState::size_restart(int /*nlocal*/)
 {
-  return width + 2;
+  return width + 3;
 }
 
 int FixIceBondState::maxsize_restart()
 {
-  return width + 2;
+  return width + 3;
 }

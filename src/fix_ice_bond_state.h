@@ -14,6 +14,8 @@ FixStyle(ice/bond/state,FixIceBondState);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 // Per-bond state of the IceLattice bond styles.
@@ -35,6 +37,9 @@ class FixIceBondState : public Fix {
   // (DELTA_V: viscous elongation at the end of the last step computed,
   //  DELTA_V_OLD: at its start; ice/viscoelastic)
   enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3 };
+  // per-atom energy accumulators after the slots (J): dissipated by dashpots
+  // (and by broken elements letting go), released by breaking
+  enum { E_DAMP = 0, E_BREAK = 1, NENERGY = 2 };
   // STATUS values
   enum { UNSET = 0, INTACT = 1, BROKEN = 2 };
 
@@ -76,18 +81,34 @@ class FixIceBondState : public Fix {
     if (k == R0) r0c[n] = value;
     if (k == STATUS) statusc[n] = (unsigned char) value;
   }
+  // add dissipated energy of bond-list entry n to its local atoms (half each with
+  // newton_bond off, so that the two ranks that compute a bond count it once)
+  void add_energy(int n, int which, double e)
+  {
+    if (off2[n] >= 0 || split[n]) {
+      state[0][erow(off1[n]) + which] += 0.5 * e;
+      if (off2[n] >= 0) state[0][erow(off2[n]) + which] += 0.5 * e;
+    } else {
+      state[0][erow(off1[n]) + which] += e;
+    }
+  }
   // values of the bond between local atom i and the atom with tag jtag, or nullptr
   double *find(int i, tagint jtag) const;
 
  private:
   int stride;       // 1 + nvalues
-  int width;        // bond_per_atom * stride
+  int nslot;        // bond slots per atom
+  int width;        // nslot * stride + NENERGY: one atom's row
+  std::vector<double *> energy_rows;    // per atom: its energy accumulators (array_atom)
+  // offset of the energy accumulators of the row that holds value offset off
+  int erow(int off) const { return (off / width) * width + nslot * stride; }
   double **state;   // per-atom blocks
   int nmax_state;   // rows allocated in state
   int maxlist;
   int *off1, *off2;    // per bond-list entry: offset of its value block(s) in state[0]
   double *r0c;            // per bond-list entry: rest length
   unsigned char *statusc;    // per bond-list entry: status
+  unsigned char *split;      // per bond-list entry: newton_bond off and second atom a ghost
 
   int attach(int i, int m, tagint jtag);
   void map_bondlist();

@@ -12,6 +12,7 @@
 #include "modify.h"
 #include "output.h"
 #include "thermo.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -22,8 +23,35 @@
 using namespace LAMMPS_NS;
 
 IceBondBase::IceBondBase(LAMMPS *lmp) :
-    Bond(lmp), state(nullptr), style_name("ice"), needs_ghost_velocity(false)
+    Bond(lmp), state(nullptr), tally_energy(0), style_name("ice"), needs_ghost_velocity(false),
+    laststep(-1), lastdt(0.0)
 {
+}
+
+double IceBondBase::step_dt(bool &newstep)
+{
+  newstep = update->ntimestep != laststep;
+  if (newstep) {
+    lastdt = (laststep < 0) ? 0.0 : update->dt;
+    laststep = update->ntimestep;
+  }
+  return lastdt;
+}
+
+void IceBondBase::write_step(FILE *fp)
+{
+  fwrite(&laststep, sizeof(bigint), 1, fp);
+  fwrite(&lastdt, sizeof(double), 1, fp);
+}
+
+void IceBondBase::read_step(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &laststep, sizeof(bigint), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &lastdt, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&laststep, 1, MPI_LMP_BIGINT, 0, world);
+  MPI_Bcast(&lastdt, 1, MPI_DOUBLE, 0, world);
 }
 
 IceBondBase::~IceBondBase() = default;

@@ -26,10 +26,21 @@ class IceBondBase : public Bond {
   static constexpr int NVALUES = 4;    // r0, status, delta_v, delta_v_old
 
   FixIceBondState *state;
+  int tally_energy;    // 1: tally dissipated energy (set by compute ice/energy)
 
  protected:
   const char *style_name;    // for error messages
   bool needs_ghost_velocity;    // set by the style's init_style() before calling ours
+  bigint laststep;              // the step of the last force computation (-1: none yet)
+  double lastdt;                // and the time step it advanced the state by
+
+  // a force computation for a new step advances the state by dt; a second one
+  // for the same step (the setup of a following run, or after read_restart)
+  // repeats it from the same start. The first ever advances by 0 (the state at
+  // the start of the first run). Returns the time step to advance by.
+  double step_dt(bool &newstep);
+  void write_step(FILE *fp);
+  void read_step(FILE *fp);
 
   double *bond_state(int i, int j) const;    // state of the bond i-j, or nullptr
   void check_type_range(const char *typestr, int &ilo, int &ihi);

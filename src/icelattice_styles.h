@@ -12,6 +12,7 @@
 #include "bond_ice_brittle.h"
 #include "bond_ice_viscoelastic.h"
 #include "compute_ice_cracks.h"
+#include "compute_ice_energy.h"
 #include "fix_ice_bond_state.h"
 
 // ICE_BOND / ICE_FIX / ICE_COMPUTE (style name, class, one-line description)
@@ -20,7 +21,8 @@
   ICE_BOND("ice/viscoelastic", LAMMPS_NS::BondIceViscoelastic,                              \
            "spring in series with a Glen's-law dashpot")                                     \
   ICE_FIX("ice/bond/state", LAMMPS_NS::FixIceBondState, "per-bond state of ice bonds")     \
-  ICE_COMPUTE("ice/cracks", LAMMPS_NS::ComputeIceCracks, "broken bonds and crack length")
+  ICE_COMPUTE("ice/cracks", LAMMPS_NS::ComputeIceCracks, "broken bonds and crack length")      \
+  ICE_COMPUTE("ice/energy", LAMMPS_NS::ComputeIceEnergy, "energy dissipated by ice bonds")
 
 template <class T> LAMMPS_NS::Bond *icelattice_bond_creator(LAMMPS_NS::LAMMPS *lmp)
 {

@@ -102,7 +102,8 @@ def read_columns(path):
 
 
 # A small lattice shared by several tests: nx x ny nodes of spacing 1 m, bonded,
-# optionally jittered; variables: nx ny jitter newton k b ft seed
+# optionally jittered; variables: nx ny jitter newton k b ft seed, style and coeffs
+# (ice/brittle takes "k b ft"; other styles their coefficients from coeffs)
 LATTICE = """
 variable nx index 20
 variable ny index 16
@@ -112,6 +113,8 @@ variable k index 1.0e9
 variable b index 0.0
 variable ft index inf
 variable seed index 4871
+variable style index ice/brittle
+variable coeffs index none
 units si
 dimension 2
 boundary s s p
@@ -134,8 +137,8 @@ comm_modify cutoff 3.0
 neighbor 0.3 bin
 neigh_modify delay 0 every 1 check yes
 displace_atoms all random ${jitter} ${jitter} 0.0 ${seed} units box
-bond_style ice/brittle
-bond_coeff 1 ${k} ${b} ${ft}
+bond_style ${style}
+if "${style} == ice/brittle" then "bond_coeff 1 ${k} ${b} ${ft}" else "bond_coeff 1 ${coeffs}"
 """
 
 # A fracturing run on LATTICE: bottom row fixed, top row pulled up at vpull (m/s);

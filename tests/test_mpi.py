@@ -16,6 +16,16 @@ for q in ("E", "nu"):
     rel = abs(res[2][q] / res[1][q] - 1)
     check(rel < 1e-6, f"uniaxial {q}: 2 ranks vs 1 rank relative difference {rel:.2e} < 1e-6")
 
+# visco-elastic uniaxial run: the end-of-loading stress on 1 and 2 ranks
+ve = os.path.join(ROOT, "potentials", "sea_ice.viscoelastic")
+vres = {}
+for np in (1, 2):
+    _, out = run(deck, wd, {"material": ve, "nx": 30, "ny": 24, "rate": 1e-2, "emax": 0.02, "thold": 0,
+                            "out": f"ve_np{np}.dat"}, np=np)
+    vres[np] = values(out, "ICELATTICE uniaxial: end of loading:")["stress"]
+rel = abs(vres[2] / vres[1] - 1)
+check(rel < 1e-6, f"viscoelastic uniaxial: stress {vres[2]:.10e} Pa on 2 ranks vs {vres[1]:.10e} Pa on 1, relative {rel:.1e}")
+
 for newton in ("on", "off"):
     counts = {}
     for np in (1, 2):
@@ -53,10 +63,11 @@ thermo_style custom step atoms bonds c_cr[1] c_cr[2] c_cr[3] pe ke
 thermo_modify norm no format float %.15g lost error
 run 20000
 """
-for newton in ("on", "off"):
-    rc, out = run(SPIN, wd, {"newton": newton, "b": 2.8e4, "ft": 2.0e5, "omega": 2.5}, np=2, expect_ok=False)
+for newton, style in (("on", "ice/brittle"), ("off", "ice/brittle"), ("on", "ice/viscoelastic"), ("off", "ice/viscoelastic")):
+    rc, out = run(SPIN, wd, {"newton": newton, "b": 2.8e4, "ft": 2.0e5, "omega": 2.5, "style": style,
+                             "coeffs": "1e9 1.9e7 3 2e5"}, np=2, expect_ok=False)
     rows = thermo(out)
-    label = f"spinning sheet, newton_bond {newton}, 2 ranks"
+    label = f"spinning sheet, {style}, newton_bond {newton}, 2 ranks"
     check(rc == 0 and "Bond atoms missing" not in out and "ERROR" not in out and len(rows) > 1,
           f"{label}: runs to the end (rc {rc})")
     if rows:

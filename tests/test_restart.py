@@ -3,7 +3,8 @@ a continuous 2N-step fracturing run: same broken bonds (count and crack length, 
 sums the rest lengths of the broken bonds), positions within 1e-10 relative. Bonds must
 also break after the restart, so that the restored per-bond state is exercised.
 
-Without a dashpot (b = 0) the restarted run is bit-identical. With a dashpot it cannot
+Without a dashpot (b = 0) the restarted run is bit-identical, also with ice/viscoelastic
+(its viscous elongation delta_v is carried). With a dashpot it cannot
 be: velocity-Verlet evaluates the dashpot force of a step with the half-step velocity
 v(n-1/2), but the setup of the run after read_restart has only v(n); that one-step
 difference is then amplified by fracture (measured: 5e-7 m after 1500 steps). The
@@ -68,5 +69,7 @@ def case(label, common, fractures):
     check(dmax <= 1e-10 * scale, f"{label}: positions agree: max difference {dmax:.3e} m (size {scale:.1f} m)")
 
 case("b = 0, fracturing", {"jitter": 0.15, "b": 0.0, "ft": 3.0e5, "vpull": 0.3, "every": 50}, True)
+case("viscoelastic, fracturing", {"jitter": 0.15, "style": "ice/viscoelastic", "coeffs": "1e9 1.9e6 3 3e5",
+                                  "vpull": 0.3, "every": 50}, True)
 case("b = 2.8e4, intact", {"jitter": 0.15, "b": 2.8e4, "ft": "inf", "vpull": 0.3, "every": 50}, False)
 finish()
