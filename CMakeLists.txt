@@ -66,19 +66,31 @@ endif()
 file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _ver REGEX "LAMMPS_VERSION")
 message(STATUS "IceLattice: LAMMPS headers ${LAMMPS_SOURCE_DIR} (${_ver})")
 
+file(READ "${LAMMPS_SOURCE_DIR}/comm.h" _comm_h)
+string(FIND "${_comm_h}" "reverse_comm_compute" _pos)
+if(NOT _pos EQUAL -1)
+  set(ICELATTICE_COMM_2021 ON)
+endif()
+
 # --- the styles ---------------------------------------------------------------
 set(ICELATTICE_STYLE_SOURCES
   src/bond_ice_brittle.cpp
   src/bond_ice_viscoelastic.cpp
   src/compute_ice_cracks.cpp
+  src/compute_ice_cracks_atom.cpp
   src/compute_ice_energy.cpp
   src/fix_ice_bond_state.cpp
+  src/fix_ice_drive.cpp
+  src/fix_ice_indenter.cpp
   src/ice_bond_base.cpp
   src/icelattice_register.cpp
 )
 add_library(icelattice_styles OBJECT ${ICELATTICE_STYLE_SOURCES})
 target_include_directories(icelattice_styles PUBLIC src "${LAMMPS_SOURCE_DIR}" "${LAMMPS_SOURCE_DIR}/PLUGIN")
 target_compile_definitions(icelattice_styles PUBLIC LAMMPS_SMALLBIG)
+if(ICELATTICE_COMM_2021)
+  target_compile_definitions(icelattice_styles PUBLIC ICELATTICE_COMM_2021)
+endif()
 target_compile_options(icelattice_styles PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_link_libraries(icelattice_styles PUBLIC MPI::MPI_CXX)
 

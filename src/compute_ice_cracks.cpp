@@ -7,6 +7,7 @@
    A broken bond of rest length r0 cuts one face of the lattice's dual
    (Voronoi) cells: length r0/sqrt(3) in the 2-D triangular lattice, area
    r0^2/(2 sqrt(2)) in the 3-D fcc lattice.
+
 ------------------------------------------------------------------------- */
 
 #include "compute_ice_cracks.h"
@@ -85,3 +86,4 @@ void ComputeIceCracks::compute_vector()
   }
   MPI_Allreduce(local, vector, 3, MPI_DOUBLE, MPI_SUM, world);
 }
+

@@ -12,8 +12,11 @@
 #include "bond_ice_brittle.h"
 #include "bond_ice_viscoelastic.h"
 #include "compute_ice_cracks.h"
+#include "compute_ice_cracks_atom.h"
 #include "compute_ice_energy.h"
 #include "fix_ice_bond_state.h"
+#include "fix_ice_drive.h"
+#include "fix_ice_indenter.h"
 
 // ICE_BOND / ICE_FIX / ICE_COMPUTE (style name, class, one-line description)
 #define ICELATTICE_STYLES                                                                 \
@@ -21,7 +24,10 @@
   ICE_BOND("ice/viscoelastic", LAMMPS_NS::BondIceViscoelastic,                              \
            "spring in series with a Glen's-law dashpot")                                     \
   ICE_FIX("ice/bond/state", LAMMPS_NS::FixIceBondState, "per-bond state of ice bonds")     \
+  ICE_FIX("ice/indenter", LAMMPS_NS::FixIceIndenter, "rigid segment pushing ice nodes")     \
+  ICE_FIX("ice/drive", LAMMPS_NS::FixIceDrive, "driven boundary with reaction force")      \
   ICE_COMPUTE("ice/cracks", LAMMPS_NS::ComputeIceCracks, "broken bonds and crack length")      \
+  ICE_COMPUTE("ice/cracks/atom", LAMMPS_NS::ComputeIceCracksAtom, "broken bonds per atom")    \
   ICE_COMPUTE("ice/energy", LAMMPS_NS::ComputeIceEnergy, "energy dissipated by ice bonds")
 
 template <class T> LAMMPS_NS::Bond *icelattice_bond_creator(LAMMPS_NS::LAMMPS *lmp)

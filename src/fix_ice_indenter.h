@@ -1,0 +1,62 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(ice/indenter,FixIceIndenter);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_ICE_INDENTER_H
+#define LMP_FIX_ICE_INDENTER_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixIceIndenter : public Fix {
+ public:
+  FixIceIndenter(class LAMMPS *, int, char **);
+  ~FixIceIndenter() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void post_force(int) override;
+  void min_post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+ private:
+  double a0[2], b0[2];     // segment end points at the start
+  double kn, damp, mu, kt, radius;
+  double vmove[3];         // segment velocity
+  double shift[3];         // displacement of the segment so far
+  bigint shiftstep;        // the step at which shift applies
+  double esum, fsum[4], fall[4];
+  int force_flag;
+  double **xi;             // per atom: tangential spring elongation (friction)
+  int nmax_xi;
+
+  void current_segment(double *a, double *b);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
