@@ -92,6 +92,12 @@ if(ICELATTICE_COMM_2021)
   target_compile_definitions(icelattice_styles PUBLIC ICELATTICE_COMM_2021)
 endif()
 target_compile_options(icelattice_styles PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# The force loop of ice/brittle takes square roots of sums of squares only, so
+# sqrt never sets errno there; without the errno guard around each sqrt the
+# loop is a few percent faster (bench/README.md), with bit-identical results.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/bond_ice_brittle.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+endif()
 target_link_libraries(icelattice_styles PUBLIC MPI::MPI_CXX)
 
 # plugin for `plugin load` (and the Python registration)
@@ -101,7 +107,13 @@ set_target_properties(icelatticeplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 if(NOT ICELATTICE_PLUGIN_ONLY)
   target_link_libraries(icelatticeplugin PRIVATE ${LAMMPS_LIBRARY})
-  add_executable(lmp_ice src/main.cpp $<TARGET_OBJECTS:icelattice_styles>)
+  # keep the styles through `clear` (LAMMPS 29 Sep 2021: Input::clear is
+  # destroy + create + post_create; see src/lmp_ice_clear.cpp)
+  set(_clear_src "")
+  if(ICELATTICE_COMM_2021)
+    set(_clear_src src/lmp_ice_clear.cpp)
+  endif()
+  add_executable(lmp_ice src/main.cpp ${_clear_src} $<TARGET_OBJECTS:icelattice_styles>)
   target_link_libraries(lmp_ice PRIVATE icelattice_styles ${LAMMPS_LIBRARY})
 
   enable_testing()
