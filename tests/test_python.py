@@ -44,4 +44,19 @@ check(abs(f[0][0] - k * (r - r0)) <= 1e-6 * k * (r - r0), f"force on atom 1 {f[0
 vec = lmp.numpy.extract_compute("cr", 0, 1)
 check(vec is not None and list(vec[:3]) == [0.0, 0.0, 1.0], f"compute ice/cracks read from Python: {list(vec[:3])} (0 broken, 1 intact)")
 lmp.close()
+
+# the Python example: runs the uniaxial compression, reads it with numpy, plots it
+import subprocess  # noqa: E402
+ex = os.path.join(ROOT, "examples", "uniaxial", "uniaxial.py")
+png = os.path.join(ROOT, "examples", "uniaxial", "uniaxial_python.png")
+if os.path.exists(png):
+    os.remove(png)
+p = subprocess.run(["/usr/bin/python3", ex], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+print(p.stdout.strip())
+line = [l for l in p.stdout.splitlines() if l.startswith("E = ")]
+check(p.returncode == 0 and os.path.getsize(png) > 10000 if os.path.exists(png) else False,
+      "examples/uniaxial/uniaxial.py runs and writes uniaxial_python.png")
+if line:
+    E = float(line[0].split()[2])
+    check(abs(E / 1.1547e9 - 1) < 0.05, f"the Python example measures E = {E:.4e} Pa (within 5% of 2k/(sqrt(3) h))")
 finish()
