@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Bond-loop benchmark of IceLattice: bond ice/brittle against LAMMPS's harmonic.
+"""Bond-loop benchmark of IceLattice: bond ice/brittle and ice/viscoelastic against LAMMPS's harmonic.
 
 Runs bench/in.bondbench (an intact 2-D triangular lattice, default 240 x 200 =
 48,000 nodes, 144,000 bonds, 2000 steps) for
@@ -7,6 +7,7 @@ Runs bench/in.bondbench (an intact 2-D triangular lattice, default 240 x 200 =
   harmonic          bond_style harmonic (built into LAMMPS; the baseline)
   brittle b=0       bond_style ice/brittle, dashpot off
   brittle b=2.8e4   bond_style ice/brittle, dashpot on (needs ghost velocities)
+  viscoelastic      bond_style ice/viscoelastic, k = 1e9, B = 19 MN s^(1/3) m^(-1/3), n = 3
 
 interleaved, --repeats times, all in this one invocation. For each run it takes
 the Bond time of LAMMPS's timing breakdown ('Bond    |' line, avg column: the
@@ -94,6 +95,7 @@ def main():
         ("harmonic", {"style": "harmonic"}),
         ("ice/brittle b=0", {"style": "ice/brittle", "b": 0}),
         (f"ice/brittle b={args.b}", {"style": "ice/brittle", "b": args.b}),
+        ("ice/viscoelastic B=1.9e7", {"style": "ice/viscoelastic", "b": 0}),
     ]
     common = {"nx": args.nx, "ny": args.ny, "steps": args.steps}
     times = {name: [] for name, _ in cases}

@@ -26,7 +26,7 @@ using namespace LAMMPS_NS;
 
 using State = FixIceBondState;
 
-BondIceBrittle::BondIceBrittle(LAMMPS *lmp) : IceBondBase(lmp), k(nullptr), b(nullptr), ft(nullptr)
+BondIceBrittle::BondIceBrittle(LAMMPS *lmp) : IceBondBase(lmp), k(nullptr), b(nullptr), ft(nullptr), tally_dt(-1.0)
 {
   style_name = "ice/brittle";
   writedata = 1;
@@ -42,24 +42,87 @@ BondIceBrittle::~BondIceBrittle()
   }
 }
 
+namespace {
+
+// which bond types have a dashpot: the force loop is compiled for each case
+enum { DASHPOT_NONE = 0, DASHPOT_ALL = 1, DASHPOT_SOME = 2 };
+
+// The x and y components of a per-atom 3-vector as one pair, for packed
+// (SSE2, NEON) arithmetic; z goes alone. The pair does the same IEEE operations,
+// in the same order, as the components one by one.
+#if defined(__GNUC__)
+typedef double XYPair __attribute__((vector_size(2 * sizeof(double))));
+#else
+struct XYPair {
+  double v[2];
+  double operator[](int i) const { return v[i]; }
+};
+inline XYPair operator+(const XYPair &a, const XYPair &b) { return {{a.v[0] + b.v[0], a.v[1] + b.v[1]}}; }
+inline XYPair operator-(const XYPair &a, const XYPair &b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1]}}; }
+inline XYPair operator*(const XYPair &a, const XYPair &b) { return {{a.v[0] * b.v[0], a.v[1] * b.v[1]}}; }
+inline XYPair operator*(const XYPair &a, double s) { return {{a.v[0] * s, a.v[1] * s}}; }
+#endif
+inline XYPair load_xy(const double *p)
+{
+  XYPair a;
+  memcpy(&a, p, sizeof(XYPair));
+  return a;
+}
+inline void store_xy(double *p, const XYPair &a)
+{
+  memcpy(p, &a, sizeof(XYPair));
+}
+
+}    // namespace
+
 void BondIceBrittle::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (neighbor->nbondlist == 0) return;
 
+  // the constants of each bond type side by side; taken afresh in every call,
+  // since fix adapt may change k and b (extract()) during a run
+  const int ntypes = atom->nbondtypes;
+  coeffs.resize(ntypes + 1);
+  int ndashpot = 0;
+  for (int i = 1; i <= ntypes; i++) {
+    coeffs[i] = {k[i], b[i], ft[i]};
+    if (b[i] != 0.0) ndashpot++;
+  }
+  const int dashpot = (ndashpot == 0) ? DASHPOT_NONE : (ndashpot == ntypes) ? DASHPOT_ALL : DASHPOT_SOME;
+
+  // dissipated energy is tallied only while a compute ice/energy exists, once per step
+  bool newstep;
+  const double dt = step_dt(newstep);
+  tally_dt = (tally_energy && newstep) ? dt : -1.0;
+
+  if (evflag) {
+    if (force->newton_bond) eval_dashpot<1, 1>(dashpot);
+    else eval_dashpot<1, 0>(dashpot);
+  } else {
+    if (force->newton_bond) eval_dashpot<0, 1>(dashpot);
+    else eval_dashpot<0, 0>(dashpot);
+  }
+}
+
+template <int EVFLAG, int NEWTON_BOND> void BondIceBrittle::eval_dashpot(int dashpot)
+{
+  if (dashpot == DASHPOT_ALL) eval<EVFLAG, NEWTON_BOND, DASHPOT_ALL>();
+  else if (dashpot == DASHPOT_SOME) eval<EVFLAG, NEWTON_BOND, DASHPOT_SOME>();
+  else eval<EVFLAG, NEWTON_BOND, DASHPOT_NONE>();
+}
+
+template <int EVFLAG, int NEWTON_BOND, int DASHPOT> void BondIceBrittle::eval()
+{
   const int nbondlist = neighbor->nbondlist;
-  if (nbondlist == 0) return;
-
-  // LAMMPS allocates its per-atom and bond-list arrays contiguously: index
-  // them from the first row (x[i][d] == xx[3*i+d]) and save a pointer load per access
+  const int nlocal = atom->nlocal;
+  // LAMMPS allocates its per-atom and bond-list arrays contiguously: index them
+  // from the first row (x[i][d] == xx[3*i+d]), which saves a pointer load per access
   const double *__restrict const xx = atom->x[0];
   const double *__restrict const vv = atom->v[0];
   double *__restrict const ff = atom->f[0];
   const int *__restrict const bondlist = neighbor->bondlist[0];
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
-  const double *__restrict const kk = k;
-  const double *__restrict const bb = b;
-  const double *__restrict const ftt = ft;
+  const TypeCoeff *__restrict const coeff = coeffs.data();
   const double *__restrict const r0 = state->r0_list();
   const unsigned char *const status = state->status_list();    // set() writes it
 
@@ -68,51 +131,78 @@ void BondIceBrittle::compute(int eflag, int vflag)
     const int i2 = bondlist[3 * n + 1];
     const int type = bondlist[3 * n + 2];
     if (type <= 0) continue;    // bond turned off by another command
+    const TypeCoeff &c = coeff[type];
 
-    const double *__restrict const x1 = xx + 3 * i1;
-    const double *__restrict const x2 = xx + 3 * i2;
-    const double delx = x1[0] - x2[0];
-    const double dely = x1[1] - x2[1];
+    // x1 - x2: x and y as one pair, z alone
+    const double *const x1 = xx + 3 * i1;
+    const double *const x2 = xx + 3 * i2;
+    const XYPair delxy = load_xy(x1) - load_xy(x2);
+    const double delx = delxy[0], dely = delxy[1];
     const double delz = x1[2] - x2[2];
-    const double r = sqrt(delx * delx + dely * dely + delz * delz);
+    const XYPair sqxy = delxy * delxy;
+    const double r = sqrt(sqxy[0] + sqxy[1] + delz * delz);
     const double rinv = (r > 0.0) ? 1.0 / r : 0.0;    // coincident nodes: no direction, no force
 
     const double dr = r - r0[n];
 
     // spring plus dashpot, tension positive; dr/dt = (x1 - x2).(v1 - v2) / r
-    double fs = kk[type] * dr;
-    if (bb[type] != 0.0) {
-      const double *__restrict const v1 = vv + 3 * i1;
-      const double *__restrict const v2 = vv + 3 * i2;
-      fs += bb[type] * rinv *
-          (delx * (v1[0] - v2[0]) + dely * (v1[1] - v2[1]) + delz * (v1[2] - v2[2]));
+    double fs = c.k * dr;
+    double rdot = 0.0;
+    if (DASHPOT == DASHPOT_ALL || (DASHPOT == DASHPOT_SOME && c.b != 0.0)) {
+      const double *const v1 = vv + 3 * i1;
+      const double *const v2 = vv + 3 * i2;
+      const XYPair dotxy = delxy * (load_xy(v1) - load_xy(v2));
+      rdot = rinv * (dotxy[0] + dotxy[1] + delz * (v1[2] - v2[2]));
+      fs += c.b * rdot;
     }
 
     bool intact = status[n] == State::INTACT;
-    if (intact && fs > ftt[type]) {
+    if (intact && fs > c.ft) {
       state->set(n, State::STATUS, State::BROKEN);
       intact = false;
+      // the spring's energy in tension is released
+      if (tally_energy && dr > 0.0) state->add_energy(n, State::E_BREAK, 0.5 * c.k * dr * dr);
     }
     if (!intact) fs = (dr < 0.0) ? std::min(0.0, fs) : 0.0;    // compression only
+    if (tally_dt >= 0.0) tally_dissipation(n, c, intact, dr, rdot, fs);
 
-    const double fbond = -fs * rinv;
-    if (newton_bond || i1 < nlocal) {
-      double *__restrict const f1 = ff + 3 * i1;
-      f1[0] += delx * fbond;
-      f1[1] += dely * fbond;
-      f1[2] += delz * fbond;
+    // tension pulls the atoms together: f1 = -fs (x1 - x2) / r = -f2
+    const double fsr = fs * rinv;
+    const XYPair fxy = delxy * fsr;
+    const double fz = delz * fsr;
+    if (NEWTON_BOND || i1 < nlocal) {
+      double *const f1 = ff + 3 * i1;
+      store_xy(f1, load_xy(f1) - fxy);
+      f1[2] -= fz;
     }
-    if (newton_bond || i2 < nlocal) {
-      double *__restrict const f2 = ff + 3 * i2;
-      f2[0] -= delx * fbond;
-      f2[1] -= dely * fbond;
-      f2[2] -= delz * fbond;
+    if (NEWTON_BOND || i2 < nlocal) {
+      double *const f2 = ff + 3 * i2;
+      store_xy(f2, load_xy(f2) + fxy);
+      f2[2] += fz;
     }
-    if (evflag) {
-      const double ebond = (intact || dr < 0.0) ? 0.5 * kk[type] * dr * dr : 0.0;
-      ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+    if (EVFLAG) {
+      const double ebond = (intact || dr < 0.0) ? 0.5 * c.k * dr * dr : 0.0;
+      ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, -fsr, delx, dely, delz);
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   energy dissipated by bond-list entry n in this step (compute ice/energy):
+   by the dashpot, b (dr/dt)^2 dt, while it acts; by a broken element that
+   lets go of its compressed spring (force clipped to 0 while it opens),
+   the spring energy it loses, -k dr dr/dt dt
+------------------------------------------------------------------------- */
+
+void BondIceBrittle::tally_dissipation(int n, const TypeCoeff &c, bool intact, double dr, double rdot,
+                                       double fs)
+{
+  double e = 0.0;
+  if (intact || (dr < 0.0 && fs < 0.0))
+    e = c.b * rdot * rdot * tally_dt;
+  else if (dr < 0.0)
+    e = -c.k * dr * rdot * tally_dt;
+  if (e != 0.0) state->add_energy(n, State::E_DAMP, e);
 }
 
 void BondIceBrittle::allocate()

@@ -14,6 +14,8 @@ BondStyle(ice/brittle,BondIceBrittle);
 
 #include "ice_bond_base.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class BondIceBrittle : public IceBondBase {
@@ -31,8 +33,17 @@ class BondIceBrittle : public IceBondBase {
 
  protected:
   double *k, *b, *ft;    // spring (N/m), dashpot (N s/m), strength (N) per bond type
+  struct TypeCoeff {
+    double k, b, ft;
+  };
+  std::vector<TypeCoeff> coeffs;    // k, b, ft side by side, for compute()
+  double tally_dt;    // >= 0: tally dissipated energy over this time step (compute ice/energy)
+
+  void tally_dissipation(int n, const TypeCoeff &c, bool intact, double dr, double rdot, double fs);
 
   void allocate();
+  template <int EVFLAG, int NEWTON_BOND> void eval_dashpot(int);
+  template <int EVFLAG, int NEWTON_BOND, int DASHPOT> void eval();
 };
 
 }    // namespace LAMMPS_NS
