@@ -70,6 +70,9 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
   bool newstep;
   const double dt = step_dt(newstep);
   const bool tally = tally_energy && newstep;
+  glen.clear();
+  glen.emplace_back(1.0, 1.0, 3.0, 0.0);    // type 0: unused
+  for (int i = 1; i <= atom->nbondtypes; i++) glen.emplace_back(k[i], B[i], nexp[i], dt);
 
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0];
@@ -89,10 +92,10 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
     if (intact) {
       const double *s = sbase + soff[n];
       if (newstep) state->set(n, State::DELTA_V_OLD, s[State::DELTA_V]);
-      const auto step =
-          IceLattice::maxwell_glen_step(k[type], B[type], nexp[type], dt, delta, s[State::DELTA_V_OLD]);
+      const auto step = glen[type].step(delta, s[State::DELTA_V_OLD], s[State::RATE_W]);
       fs = step.force;
       state->set(n, State::DELTA_V, step.dv);
+      state->set(n, State::RATE_W, step.w);
       // the dashpot's work in this step: its force times its elongation
       if (tally) state->add_energy(n, State::E_DAMP, fs * (step.dv - s[State::DELTA_V_OLD]));
       ebond = 0.5 * fs * fs / k[type];    // energy stored in the spring

@@ -13,6 +13,9 @@ BondStyle(ice/viscoelastic,BondIceViscoelastic);
 #define LMP_BOND_ICE_VISCOELASTIC_H
 
 #include "ice_bond_base.h"
+#include "ice_glen_solver.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -30,6 +33,7 @@ class BondIceViscoelastic : public IceBondBase {
 
  protected:
   double *k, *B, *nexp, *ft;    // spring (N/m), dashpot B, Glen exponent n, strength (N)
+  std::vector<IceLattice::MaxwellGlen> glen;    // per type, for this step's dt
 
   void allocate();
 };

@@ -35,8 +35,9 @@ class FixIceBondState : public Fix {
  public:
   // value indices shared by the IceLattice bond styles
   // (DELTA_V: viscous elongation at the end of the last step computed,
-  //  DELTA_V_OLD: at its start; ice/viscoelastic)
-  enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3 };
+  //  DELTA_V_OLD: at its start, RATE_W: the dashpot's |rate|^(1/n) in it, the
+  //  warm start of the next step's solve; ice/viscoelastic)
+  enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3, RATE_W = 4 };
   // per-atom energy accumulators after the slots (J): dissipated by dashpots
   // (and by broken elements letting go), released by breaking
   enum { E_DAMP = 0, E_BREAK = 1, NENERGY = 2 };

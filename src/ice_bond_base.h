@@ -23,7 +23,7 @@ class IceBondBase : public Bond {
 
   // ID of the fix that holds the per-bond state of all IceLattice bond styles
   static constexpr const char *STATE_FIX_ID = "ICE_BOND_STATE";
-  static constexpr int NVALUES = 4;    // r0, status, delta_v, delta_v_old
+  static constexpr int NVALUES = 5;    // r0, status, delta_v, delta_v_old, rate_w
 
   FixIceBondState *state;
   int tally_energy;    // 1: tally dissipated energy (set by compute ice/energy)

@@ -45,7 +45,7 @@ TEST(GlenSolver, MatchesReferenceOverTheWholeRange)
   const std::vector<double> ns = {3.0, 1.0, 2.0, 4.0, 0.5};
   const std::vector<double> es = {1e-12, 3e-9, 1e-6, 2e-4, 0.05, 1.0};
   int cases = 0;
-  double worst = 0.0;
+  double worst = 0.0, worst_warm = 0.0;
   for (double n : ns)
     for (double B : decades(1e2, 1e12))
       for (double k : decades(1e5, 1e12))
@@ -65,9 +65,19 @@ TEST(GlenSolver, MatchesReferenceOverTheWholeRange)
               // the viscous part moves toward delta, never past it
               ASSERT_GE(sgn * (st.dv - dv_old), 0.0);
               ASSERT_LE(sgn * (st.dv - dv_old), e * (1 + 1e-15));
+              // warm starts (n = 3): near, far above and far below the root
+              if (n == 3.0)
+                for (double g : {1.0 + 1e-6, 1.3, 0.7, 1e3, 1e-3, 1e12}) {
+                  const auto sw = maxwell_glen_step(k, B, n, dt, delta, dv_old, st.w * g);
+                  const double relw = std::fabs((double) ((sw.force - fref) / fref));
+                  worst_warm = std::max(worst_warm, relw);
+                  ASSERT_LT(relw, 1e-9) << "warm start x" << g << ": n " << n << " B " << B << " k " << k
+                                        << " dt " << dt << " e " << sgn * e;
+                }
               cases++;
             }
-  std::printf("%d cases, worst relative force error %.3e\n", cases, worst);
+  std::printf("%d cases, worst relative force error %.3e (closed form), %.3e (warm-started Newton)\n",
+              cases, worst, worst_warm);
 }
 
 TEST(GlenSolver, ZeroIncrementAndZeroRate)

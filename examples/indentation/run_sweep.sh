@@ -17,14 +17,16 @@
 #   V      ice velocity, m/s                 (default 0.11, the paper's)
 #   RAMP   velocity ramp-up time, s          (default 0)
 #   BH     dashpot constant b per metre of thickness, N s/m (default: that of
-#          MATERIAL, 28e3); when set, a copy of MATERIAL with ice_bh = BH is written
-#          to sweep_bh<BH>.brittle and used
+#          MATERIAL, 28e3); when set, a temporary copy of MATERIAL with ice_bh = BH
+#          is used (and removed at the end)
 #   MATERIAL  (default ../../potentials/sea_ice.brittle; sigma_t is set by SIGTS)
 #   TAG    prefix of the output files       (default brittle, or brittle_bh<BH>)
 #   FIGS   yes/no: make Figs 9 and 10       (default yes)
 #
 # Writes <TAG>_s<sigma>_seed<seed>.dat and log.<TAG>_s<sigma>_seed<seed> per run,
-# <TAG>_peaks.txt (one line per run), and fig9_<TAG>.png, fig10_<TAG>.png.
+# <TAG>_peaks.dat (one line per run: sigma_t (MPa), seed, peak (Pa), displacement at
+# the peak (m), broken bonds and crack length per area (1/m) at the end, wall time (s)),
+# and fig9_<TAG>.png, fig10_<TAG>.png.
 set -e
 cd "$(dirname "$0")"
 LMP=${LMP:-../../build/lmp_ice}
@@ -37,10 +39,12 @@ RAMP=${RAMP:-0}
 MATERIAL=${MATERIAL:-../../potentials/sea_ice.brittle}
 FIGS=${FIGS:-yes}
 if [ -n "$BH" ]; then
-    mat="sweep_bh$BH.brittle"
+    mat=$(mktemp "${TMPDIR:-/tmp}/icelattice_bh.XXXXXX")
+    trap 'rm -f "$mat"' EXIT
     sed "s/^variable ice_bh .*/variable ice_bh   equal $BH   # N s\/m per metre of thickness (run_sweep.sh BH)/" \
         "$MATERIAL" > "$mat"
     grep -q "^variable ice_bh   equal $BH " "$mat" || { echo "run_sweep.sh: no ice_bh line in $MATERIAL" >&2; exit 1; }
+    echo "ICELATTICE indentation sweep: b = $BH N s/m per m of thickness (copy of $MATERIAL in $mat)"
     MATERIAL=$mat
     TAG=${TAG:-brittle_bh$BH}
 fi
@@ -52,7 +56,7 @@ echo "ICELATTICE indentation sweep $TAG: $nrun runs, sigma_t = $SIGTS MPa, seeds
 
 t0=$(date +%s.%N)
 i=0
-: > "${TAG}_peaks.txt"
+echo "# sigma_t(MPa) seed peak(Pa) d_at_peak(m) broken_bonds_end crack_per_area_end(1/m) wall(s)" > "${TAG}_peaks.dat"
 for s in $SIGTS; do
     for seed in $SEEDS; do
         i=$((i + 1))
@@ -72,7 +76,7 @@ for s in $SIGTS; do
         set -- $(echo "$line" | sed 's/.*= \([^ ]*\) Pa at displacement \([^ ]*\) m.*/\1 \2/') \
                $(tail -n 1 "$name.dat" | awk '{print $6, $5}')
         echo "$s $seed $1 $2 $3 $4 $ts $te" | awk '{
-            printf "%s %s %.6g %.6g %d %.6g %.2f\n", $1, $2, $3, $4, $5, $6, $8 - $7 }' >> "${TAG}_peaks.txt"
+            printf "%s %s %.6g %.6g %d %.6g %.2f\n", $1, $2, $3, $4, $5, $6, $8 - $7 }' >> "${TAG}_peaks.dat"
         awk -v i="$i" -v n="$nrun" -v s="$s" -v seed="$seed" -v p="$1" -v d="$2" -v nb="$3" -v c="$4" \
             -v w="$(echo "$ts $te" | awk '{print $2 - $1}')" 'BEGIN {
             printf "run %d/%d: sigma_t %s MPa, seed %s: peak %.3f MPa at %.4f m; at the end %d broken bonds, crack length per area %.4f 1/m (%.1f s)\n",
@@ -84,9 +88,9 @@ t1=$(date +%s.%N)
 echo "ICELATTICE indentation sweep $TAG: peak mean indentor stress (MPa) per strength"
 echo "| sigma_t (MPa) | runs | mean | min | max |"
 echo "| --- | --- | --- | --- | --- |"
-awk '{ n[$1]++; sum[$1] += $3; if (!($1 in mn) || $3 < mn[$1]) mn[$1] = $3; if (!($1 in mx) || $3 > mx[$1]) mx[$1] = $3 }
+awk '!/^#/ { n[$1]++; sum[$1] += $3; if (!($1 in mn) || $3 < mn[$1]) mn[$1] = $3; if (!($1 in mx) || $3 > mx[$1]) mx[$1] = $3 }
      END { for (s in n) printf "| %s | %d | %.2f | %.2f | %.2f |\n", s, n[s], sum[s] / n[s] / 1e6, mn[s] / 1e6, mx[s] / 1e6 }' \
-    "${TAG}_peaks.txt" | sort -t '|' -k 2 -g
+    "${TAG}_peaks.dat" | sort -t '|' -k 2 -g
 echo "ICELATTICE indentation sweep $TAG: $nrun runs in $(echo "$t0 $t1" | awk '{printf "%.1f", $2 - $1}') s"
 
 if [ "$FIGS" = yes ]; then
