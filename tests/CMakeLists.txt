@@ -5,7 +5,7 @@ if(NOT ICE_PYTHON)
   find_program(ICE_PYTHON NAMES python3 REQUIRED)
 endif()
 
-set(ICE_TESTS uniaxial energy break cracks restart mpi bad_input python viscoelastic viscoelastic_lattice clear energy_balance)
+set(ICE_TESTS uniaxial energy break cracks restart mpi bad_input python viscoelastic viscoelastic_lattice clear energy_balance indenter indentation)
 foreach(t ${ICE_TESTS})
   add_test(NAME ${t} COMMAND ${ICE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -43,7 +43,29 @@ cases += [
     ("viscoelastic: negative Ft", VE + "bond_coeff 1 1e9 1.9e7 3 -5\n", ["Bond_coeff ice/viscoelastic", "Ft must be >= 0"]),
     ("viscoelastic: type that does not exist", VE + "bond_coeff 2 1e9 1.9e7 3 inf\n", ["Bond_coeff ice/viscoelastic", "bond type 2 does not exist"]),
 ]
+IND = BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0 1e5\n"
+cases += [
+    ("indenter: zero-length segment", IND + "fix w all ice/indenter segment 1 1 1 1 kn 1e9 radius 0.5\n", ["ice/indenter", "zero length"]),
+    ("indenter: negative stiffness", IND + "fix w all ice/indenter segment 0 0 1 0 kn -1e9 radius 0.5\n", ["ice/indenter", "kn must be > 0"]),
+    ("indenter: no radius", IND + "fix w all ice/indenter segment 0 0 1 0 kn 1e9\n", ["ice/indenter", "radius"]),
+    ("indenter: kn not a number", IND + "fix w all ice/indenter segment 0 0 1 0 kn stiff radius 0.5\n", ["ice/indenter", "kn must be a number"]),
+    ("indenter: missing kn", IND + "fix w all ice/indenter segment 0 0 1 0 radius 0.5\n", ["ice/indenter", "segment x1 y1 x2 y2 kn K"]),
+    ("indenter: unknown keyword", IND + "fix w all ice/indenter segment 0 0 1 0 kn 1e9 radius 0.5 sticky 1\n", ["ice/indenter", "unknown keyword 'sticky'"]),
+    ("drive: atoms also integrated by fix nve", IND + "fix n all nve\nfix d all ice/drive 0.0 -0.1 NULL\nrun 1\n", ["ice/drive", "also integrated by fix n"]),
+    ("drive: all components free", IND + "fix d all ice/drive NULL NULL NULL\n", ["ice/drive", "NULL"]),
+    ("drive: velocity not a number", IND + "fix d all ice/drive fast 0 NULL\n", ["ice/drive", "must be a number or NULL"]),
+    ("drive: negative ramp", IND + "fix d all ice/drive 0 0.1 NULL ramp -1\n", ["ice/drive", "ramp time must be a number >= 0"]),
+]
+warnings = [
+    ("indenter: group with no atoms", IND + "group none empty\nfix w none ice/indenter segment 0 0 1 0 kn 1e9 radius 0.5\nrun 0\n", ["WARNING", "ice/indenter", "has no atoms"]),
+    ("drive: group with no atoms", IND + "group none empty\nfix d none ice/drive 0 0.1 NULL\nrun 0\n", ["WARNING", "ice/drive", "has no atoms"]),
+]
 wd = workdir("bad_input")
+for label, deck, words in warnings:
+    rc, out = run(deck, wd, expect_ok=False, timeout=60)
+    w = [l for l in out.splitlines() if l.startswith("WARNING") and "no atoms" in l]
+    msg = w[0] if w else "(no WARNING)"
+    check(rc == 0 and w and all(x.lower() in msg.lower() for x in words), f"{label}: rc {rc}, {msg}")
 for label, deck, words in cases:
     rc, out = run(deck, wd, expect_ok=False, timeout=60)
     err = [l for l in out.splitlines() if l.startswith("ERROR")]
