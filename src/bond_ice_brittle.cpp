@@ -96,23 +96,33 @@ void BondIceBrittle::compute(int eflag, int vflag)
   const double dt = step_dt(newstep);
   tally_dt = (tally_energy && newstep) ? dt : -1.0;
 
+  if (tally_dt >= 0.0)
+    eval_newton<1>(dashpot);
+  else
+    eval_newton<0>(dashpot);
+}
+
+// one copy of the force loop per combination of the run's options, as LAMMPS's
+// OPT styles do: a scene pays only for what it uses
+template <int TALLY> void BondIceBrittle::eval_newton(int dashpot)
+{
   if (evflag) {
-    if (force->newton_bond) eval_dashpot<1, 1>(dashpot);
-    else eval_dashpot<1, 0>(dashpot);
+    if (force->newton_bond) eval_dashpot<1, 1, TALLY>(dashpot);
+    else eval_dashpot<1, 0, TALLY>(dashpot);
   } else {
-    if (force->newton_bond) eval_dashpot<0, 1>(dashpot);
-    else eval_dashpot<0, 0>(dashpot);
+    if (force->newton_bond) eval_dashpot<0, 1, TALLY>(dashpot);
+    else eval_dashpot<0, 0, TALLY>(dashpot);
   }
 }
 
-template <int EVFLAG, int NEWTON_BOND> void BondIceBrittle::eval_dashpot(int dashpot)
+template <int EVFLAG, int NEWTON_BOND, int TALLY> void BondIceBrittle::eval_dashpot(int dashpot)
 {
-  if (dashpot == DASHPOT_ALL) eval<EVFLAG, NEWTON_BOND, DASHPOT_ALL>();
-  else if (dashpot == DASHPOT_SOME) eval<EVFLAG, NEWTON_BOND, DASHPOT_SOME>();
-  else eval<EVFLAG, NEWTON_BOND, DASHPOT_NONE>();
+  if (dashpot == DASHPOT_ALL) eval<EVFLAG, NEWTON_BOND, DASHPOT_ALL, TALLY>();
+  else if (dashpot == DASHPOT_SOME) eval<EVFLAG, NEWTON_BOND, DASHPOT_SOME, TALLY>();
+  else eval<EVFLAG, NEWTON_BOND, DASHPOT_NONE, TALLY>();
 }
 
-template <int EVFLAG, int NEWTON_BOND, int DASHPOT> void BondIceBrittle::eval()
+template <int EVFLAG, int NEWTON_BOND, int DASHPOT, int TALLY> void BondIceBrittle::eval()
 {
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
@@ -161,10 +171,10 @@ template <int EVFLAG, int NEWTON_BOND, int DASHPOT> void BondIceBrittle::eval()
       state->set(n, State::STATUS, State::BROKEN);
       intact = false;
       // the spring's energy in tension is released
-      if (tally_energy && dr > 0.0) state->add_energy(n, State::E_BREAK, 0.5 * c.k * dr * dr);
+      if (TALLY && dr > 0.0) state->add_energy(n, State::E_BREAK, 0.5 * c.k * dr * dr);
     }
     if (!intact) fs = (dr < 0.0) ? std::min(0.0, fs) : 0.0;    // compression only
-    if (tally_dt >= 0.0) tally_dissipation(n, c, intact, dr, rdot, fs);
+    if (TALLY) tally_dissipation(n, c, intact, dr, rdot, fs);
 
     // tension pulls the atoms together: f1 = -fs (x1 - x2) / r = -f2
     const double fsr = fs * rinv;

@@ -42,8 +42,9 @@ class BondIceBrittle : public IceBondBase {
   void tally_dissipation(int n, const TypeCoeff &c, bool intact, double dr, double rdot, double fs);
 
   void allocate();
-  template <int EVFLAG, int NEWTON_BOND> void eval_dashpot(int);
-  template <int EVFLAG, int NEWTON_BOND, int DASHPOT> void eval();
+  template <int TALLY> void eval_newton(int);
+  template <int EVFLAG, int NEWTON_BOND, int TALLY> void eval_dashpot(int);
+  template <int EVFLAG, int NEWTON_BOND, int DASHPOT, int TALLY> void eval();
 };
 
 }    // namespace LAMMPS_NS
