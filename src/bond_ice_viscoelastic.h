@@ -30,6 +30,7 @@ class BondIceViscoelastic : public IceBondBase {
   void write_data(FILE *) override;
   double single(int, double, int, int, double &) override;
   void *extract(const char *, int &) override;
+  double stiffness(int type) const override { return (setflag && setflag[type]) ? k[type] : 0.0; }
 
  protected:
   double *k, *B, *nexp, *ft;    // spring (N/m), dashpot B, Glen exponent n, strength (N)

@@ -79,6 +79,8 @@ void IceBondBase::init_style()
                      style_name);
   }
 
+  report_time_step();
+
   int ifix = modify->find_fix(STATE_FIX_ID);
   if (ifix < 0) {
     modify->add_fix(fmt::format("{} all ice/bond/state {}", STATE_FIX_ID, NVALUES));
@@ -88,6 +90,39 @@ void IceBondBase::init_style()
   if (!state || state->nvalues < NVALUES)
     error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond state",
                style_name, STATE_FIX_ID);
+}
+
+/* ----------------------------------------------------------------------
+   critical time step of velocity-Verlet for the stiffest node: omega^2 <=
+   2 max_i(sum_j k_ij)/m_i, dt_crit = 2/omega (a safe bound; the regular
+   triangular lattice's exact limit is sqrt(2) higher). sum_j k_ij is bounded
+   by (bonded neighbours of i) x (largest k). Printed at each run's setup; a
+   warning when the time step exceeds it.
+------------------------------------------------------------------------- */
+
+void IceBondBase::report_time_step()
+{
+  double kmax = 0.0;
+  for (int t = 1; t <= atom->nbondtypes; t++) kmax = MAX(kmax, stiffness(t));
+  if (kmax <= 0.0 || !atom->nspecial) return;
+  double local = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    if (m > 0.0) local = MAX(local, atom->nspecial[i][0] * kmax / m);
+  }
+  double worst = 0.0;
+  MPI_Allreduce(&local, &worst, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (worst <= 0.0) return;
+  const double dtcrit = 2.0 / sqrt(2.0 * worst);
+  const double ratio = update->dt / dtcrit;
+  if (comm->me == 0) {
+    utils::logmesg(lmp, "Bond style {}: critical time step (safe bound 2/sqrt(2 max(sum k)/m)) = {:.4g} s; "
+                        "timestep {:.4g} s = {:.3f} of it\n", style_name, dtcrit, update->dt, ratio);
+    if (ratio > 1.0)
+      error->warning(FLERR, "Bond style {}: timestep {:.4g} s exceeds the critical time step bound {:.4g} s "
+                            "of the stiffest node: the run may blow up (reduce the timestep, or raise the masses)",
+                     style_name, update->dt, dtcrit);
+  }
 }
 
 double *IceBondBase::bond_state(int i, int j) const

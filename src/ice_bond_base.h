@@ -43,6 +43,8 @@ class IceBondBase : public Bond {
   void read_step(FILE *fp);
 
   double *bond_state(int i, int j) const;    // state of the bond i-j, or nullptr
+  virtual double stiffness(int type) const = 0;    // spring constant of a bond type
+  void report_time_step();
   void check_type_range(const char *typestr, int &ilo, int &ihi);
   double parse_nonneg(const char *what, const char *arg);
   double parse_positive(const char *what, const char *arg);

@@ -58,12 +58,14 @@ cases += [
 ]
 warnings = [
     ("indenter: group with no atoms", IND + "group none empty\nfix w none ice/indenter segment 0 0 1 0 kn 1e9 radius 0.5\nrun 0\n", ["WARNING", "ice/indenter", "has no atoms"]),
+    ("time step above the critical bound", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0 1e5\ntimestep 1e-4\nrun 0\n",
+     ["WARNING", "ice/brittle", "exceeds the critical time step"]),
     ("drive: group with no atoms", IND + "group none empty\nfix d none ice/drive 0 0.1 NULL\nrun 0\n", ["WARNING", "ice/drive", "has no atoms"]),
 ]
 wd = workdir("bad_input")
 for label, deck, words in warnings:
     rc, out = run(deck, wd, expect_ok=False, timeout=60)
-    w = [l for l in out.splitlines() if l.startswith("WARNING") and "no atoms" in l]
+    w = [l for l in out.splitlines() if l.startswith("WARNING") and ("no atoms" in l or "critical" in l)]
     msg = w[0] if w else "(no WARNING)"
     check(rc == 0 and w and all(x.lower() in msg.lower() for x in words), f"{label}: rc {rc}, {msg}")
 for label, deck, words in cases:
