@@ -15,7 +15,7 @@ the non-background parts of the frames (plus a small margin), so that they share
 scale.
 
 The frames show what in.indentation draws: nodes coloured by their mean stress
-(compression red, up to 10 MPa; tension cyan; white near 0), nodes next to a broken
+(compression red, up to 4 MPa; tension cyan, down to -2 MPa; white near 0), nodes next to a broken
 bond black. The ice moves down towards the indentor, which is not drawn: a flat
 segment w wide, centred under the bottom (front) row.
 
@@ -81,6 +81,9 @@ def main():
     ap.add_argument("--steps", type=int, nargs=6, help="the six steps to show")
     ap.add_argument("--tmax", type=float, help="spread the six frames over t <= TMAX (s)")
     ap.add_argument("--title", default="Fig 8 (model): stress and cracks during indentation")
+    ap.add_argument("--caption", default="ice moves down onto the indentor at the bottom centre; "
+                    "black: nodes at broken bonds; red: compression up to 4 MPa",
+                    help="second title line (what the colours of the frames mean)")
     ap.add_argument("-o", "--out", default="fig8_montage.png")
     a = ap.parse_args()
 
@@ -124,8 +127,7 @@ def main():
         ax.set_xticks([])
         ax.set_yticks([])
         print("%s: t = %.4f s" % (f, t))
-    fig.suptitle(a.title + "\n(ice moves down onto the indentor at the bottom centre; black: nodes at broken bonds; "
-                 "red: compression up to 10 MPa)", fontsize=10)
+    fig.suptitle(a.title + ("\n(%s)" % a.caption if a.caption else ""), fontsize=10)
     fig.tight_layout()
     fig.savefig(a.out, dpi=110)
     plt.close(fig)

@@ -14,7 +14,8 @@ one run per file.
                   velocity (paper Fig 11)
   --fig12 LABEL FILES  (repeat once per strength) maximum mean indentor stress vs the
                   nominal strain rate v/(4 w) (paper Fig 12); LABEL names the group
-                  (e.g. "sea ice, 0.4 MPa")
+                  (e.g. "sea ice, 0.4 MPa"); runs at the same velocity
+                  (several seeds) are drawn as their mean with the range as error bar
   --fig13 FILES   visco-elastic: crack length per unit area vs displacement, one curve
                   per velocity (paper Fig 13)
 
@@ -24,6 +25,8 @@ sample) mean stress, the displacement at the peak, crack length per area and bro
 bonds at the end. The velocity of a run is the least-squares slope of displacement
 vs time over the second half of the run (the deck's displacement is v t, or v (t - T/2)
 after a ramp of T); the nominal strain rate is v/(4 w) with --w (default 6 m).
+With --seed-mean, runs whose labels agree (file names that differ only in the seed)
+are drawn as one mean curve with their range shaded (the tables still list every run).
 Curve labels come from the file names (`_s0.4` = sigma_t 0.4 MPa, `_v0.011` = velocity,
 `_seed11` = seed; run_sweep.sh and run_viscoelastic.sh name their files so), or from
 --labels9 ... --labels13.
@@ -46,6 +49,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+
+W_INDENTOR = 6.0   # m, set from --w in main()
 
 
 def read_run(path):
@@ -88,9 +94,14 @@ def name_label(path, what):
     m = re.search(r"_s([0-9.]+?)(?:_|\.dat$)", base)
     if m and what in ("sigma", "both"):
         parts.append(r"$\sigma_t$ = %s MPa" % m.group(1))
+    if what == "v":
+        m = re.search(r"_s([0-9.]+?)(?:_|\.dat$)", base)
+        if m:
+            parts.append(r"$\sigma_t$ = %s MPa" % m.group(1))
     m = re.search(r"_v([0-9.]+?)(?:_|\.dat$)", base)
     if m and what in ("v", "both"):
-        parts.append("v = %s m/s" % m.group(1))
+        v = float(m.group(1))
+        parts.append("v = %s m/s, v/(4w) = %.2g 1/s" % (m.group(1), v / (4.0 * W_INDENTOR)))
     m = re.search(r"_seed([0-9]+)", base)
     if m and what == "both":
         parts.append("seed %s" % m.group(1))
@@ -117,16 +128,35 @@ def table(runs, labels, w):
     print()
 
 
-def curves(ax, runs, labels, key, scale):
-    for r, lab in zip(runs, labels):
-        ax.plot(r["d"], r[key] * scale, lw=1.0, label=lab)
+def curves(ax, runs, labels, key, scale, seed_mean=False, legend_loc="best"):
+    """one curve per run; with seed_mean, runs with the same label (file names that
+    differ only in the seed) are drawn as their mean over a common displacement grid,
+    with the range (min-max) over the seeds shaded."""
+    if not seed_mean:
+        for r, lab in zip(runs, labels):
+            ax.plot(r["d"], r[key] * scale, lw=1.0, label=lab)
+    else:
+        groups = {}
+        order = []
+        for r, lab in zip(runs, labels):
+            if lab not in groups:
+                groups[lab] = []
+                order.append(lab)
+            groups[lab].append(r)
+        for lab in order:
+            g = groups[lab]
+            dend = min(r["d"][-1] for r in g)
+            grid = np.linspace(0.0, dend, 600)
+            ys = np.array([np.interp(grid, r["d"], r[key]) for r in g]) * scale
+            line, = ax.plot(grid, ys.mean(axis=0), lw=1.2, label="%s (mean of %d seeds)" % (lab, len(g)))
+            ax.fill_between(grid, ys.min(axis=0), ys.max(axis=0), color=line.get_color(), alpha=0.15, lw=0)
     ax.set_xlim(left=0.0)
     ax.set_xlabel("indentor displacement (m)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc=legend_loc)
 
 
-def fig_stress(files, labels, out, title, w, bands):
+def fig_stress(files, labels, out, title, w, bands, seed_mean=False):
     runs = [read_run(f) for f in files]
     print("### %s (%s)" % (title, out))
     table(runs, labels, w)
@@ -140,7 +170,7 @@ def fig_stress(files, labels, out, title, w, bands):
                 ha="right", va="bottom", fontsize=7, color="tab:blue")
         ax.text(0.99, 8.95, "field, freshwater 5.4-9 MPa (Miller et al. 1974)", transform=ax.get_yaxis_transform(),
                 ha="right", va="top", fontsize=7, color="tab:red")
-    curves(ax, runs, labels, "s", 1e-6)
+    curves(ax, runs, labels, "s", 1e-6, seed_mean, "upper left" if bands else "best")
     ax.set_ylabel("mean indentor stress F/(w h) (MPa)")
     ax.set_ylim(bottom=0.0)
     if bands:
@@ -153,12 +183,12 @@ def fig_stress(files, labels, out, title, w, bands):
     print("wrote %s" % out)
 
 
-def fig_crack(files, labels, out, title, w):
+def fig_crack(files, labels, out, title, w, seed_mean=False):
     runs = [read_run(f) for f in files]
     print("### %s (%s)" % (title, out))
     table(runs, labels, w)
     fig, ax = plt.subplots(figsize=(7.0, 4.8))
-    curves(ax, runs, labels, "c", 1.0)
+    curves(ax, runs, labels, "c", 1.0, seed_mean)
     ax.set_ylabel("crack length per unit area (1/m)")
     ax.set_ylim(bottom=0.0)
     ax.set_title(title, fontsize=9)
@@ -185,11 +215,29 @@ def fig12(groups, out, w):
             p, dp = peak(r)
             pts.append((v / (4.0 * w), p / 1e6))
             print("| %s | %.4g | %.3g | %.3f | %.4f | %s |" % (label, v, v / (4.0 * w), p / 1e6, dp, os.path.basename(f)))
-        pts.sort()
-        x, y = zip(*pts)
-        ax.plot(x, y, "-" + markers[k % len(markers)], label=label)
+        # runs at the same velocity (several seeds): their mean, with the range as an error bar
+        byv = {}
+        for x, y in pts:
+            byv.setdefault(round(x, 12), []).append(y)
+        xs = sorted(byv)
+        ym = np.array([np.mean(byv[x]) for x in xs])
+        ylo = ym - np.array([min(byv[x]) for x in xs])
+        yhi = np.array([max(byv[x]) for x in xs]) - ym
+        nmax = max(len(byv[x]) for x in xs)
+        lab = label if nmax == 1 else "%s (mean and range of %d seeds)" % (label, nmax)
+        ax.errorbar(xs, ym, yerr=[ylo, yhi], fmt="-" + markers[k % len(markers)], capsize=3, label=lab)
+        if nmax > 1:
+            for x in xs:
+                print("| %s | mean of %d | %.3g | %.3f (%.3f-%.3f) | | |" % (
+                    label, len(byv[x]), x, np.mean(byv[x]), min(byv[x]), max(byv[x])))
     print()
     ax.set_xscale("log")
+    allx = sorted(set(round(float(v) / (4.0 * w), 12) for g in groups for v in
+                      [velocity(read_run(f)) for f in g[1:]]))
+    ax.set_xticks(allx)
+    ax.set_xticklabels(["%.2g" % x for x in allx])
+    ax.minorticks_off()
+    ax.set_xlim(min(allx) / 1.6, max(allx) * 1.6)
     ax.set_xlabel("nominal strain rate v/(4 w) (1/s)")
     ax.set_ylabel("maximum mean indentor stress (MPa)")
     ax.set_ylim(bottom=0.0)
@@ -215,23 +263,27 @@ def main():
         ap.add_argument("--fig%d-out" % n, default="fig%d_indentation.png" % n)
     ap.add_argument("--w", type=float, default=6.0, help="indentor width (m), for v/(4w)")
     ap.add_argument("--no-bands", action="store_true", help="Fig 9 without the paper's and field ranges")
+    ap.add_argument("--seed-mean", action="store_true",
+                    help="Figs 9, 10, 11, 13: draw runs that differ only in the seed as their mean (min-max shaded)")
     a = ap.parse_args()
+    global W_INDENTOR
+    W_INDENTOR = a.w
     if not (a.fig9 or a.fig10 or a.fig11 or a.fig12 or a.fig13):
         ap.error("nothing to plot: give at least one of --fig9 ... --fig13")
     if a.fig9:
         fig_stress(a.fig9, labels_for(a.fig9, a.labels9, "sigma"), a.fig9_out,
-                   "Fig 9 (model): brittle indentation, w = %g m" % a.w, a.w, not a.no_bands)
+                   "Fig 9 (model): brittle indentation, w = %g m" % a.w, a.w, not a.no_bands, a.seed_mean)
     if a.fig10:
         fig_crack(a.fig10, labels_for(a.fig10, a.labels10, "sigma"), a.fig10_out,
-                  "Fig 10 (model): brittle, crack length per unit area", a.w)
+                  "Fig 10 (model): brittle, crack length per unit area", a.w, a.seed_mean)
     if a.fig11:
         fig_stress(a.fig11, labels_for(a.fig11, a.labels11, "v"), a.fig11_out,
-                   "Fig 11 (model): visco-elastic indentation, w = %g m" % a.w, a.w, False)
+                   "Fig 11 (model): visco-elastic indentation, w = %g m" % a.w, a.w, False, a.seed_mean)
     if a.fig12:
         fig12(a.fig12, a.fig12_out, a.w)
     if a.fig13:
         fig_crack(a.fig13, labels_for(a.fig13, a.labels13, "v"), a.fig13_out,
-                  "Fig 13 (model): visco-elastic, crack length per unit area", a.w)
+                  "Fig 13 (model): visco-elastic, crack length per unit area", a.w, a.seed_mean)
 
 
 if __name__ == "__main__":
