@@ -23,7 +23,6 @@
 #include "force.h"
 #include "group.h"
 #include "modify.h"
-#include "respa.h"
 #include "update.h"
 
 #include <cmath>

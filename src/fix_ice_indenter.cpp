@@ -90,6 +90,7 @@ FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
   if (kt < 0.0) kt = 0.5 * kn;
   shift[0] = shift[1] = shift[2] = 0.0;
   shiftstep = update->ntimestep;
+  dtlast = update->dt;
 
   scalar_flag = 1;
   vector_flag = 1;
@@ -125,38 +126,54 @@ int FixIceIndenter::setmask()
 
 void FixIceIndenter::init()
 {
+  // the segment has moved with the time step of the runs so far: keep where it is
+  // when the time step changes
+  if (update->dt != dtlast) {
+    const double t = (update->ntimestep - shiftstep) * dtlast;
+    for (int d = 0; d < 3; d++) shift[d] += vmove[d] * t;
+    shiftstep = update->ntimestep;
+    dtlast = update->dt;
+  }
   if (group->count(igroup) == 0)
     error->warning(FLERR, "Fix ice/indenter {}: group {} has no atoms", id, group->names[igroup]);
   if (domain->dimension != 2 && comm->me == 0)
     error->warning(FLERR, "Fix ice/indenter {}: a segment acts in the xy plane only (2-D)", id);
 }
 
-void FixIceIndenter::setup(int vflag)
+void FixIceIndenter::setup(int /*vflag*/)
 {
-  post_force(vflag);
+  apply(false);    // the forces of the current step again: friction does not slide on
 }
 
-void FixIceIndenter::min_setup(int vflag)
+void FixIceIndenter::min_setup(int /*vflag*/)
 {
-  post_force(vflag);
+  apply(false);
 }
 
-void FixIceIndenter::min_post_force(int vflag)
+void FixIceIndenter::min_post_force(int /*vflag*/)
 {
-  post_force(vflag);
+  apply(true);
+}
+
+void FixIceIndenter::post_force(int /*vflag*/)
+{
+  apply(true);
 }
 
 void FixIceIndenter::current_segment(double *a, double *b)
 {
   // the segment moves with vmove; shift follows the current step
-  const double t = (update->ntimestep - shiftstep) * update->dt;
+  const double t = (update->ntimestep - shiftstep) * dtlast;
   for (int d = 0; d < 2; d++) {
     a[d] = a0[d] + shift[d] + vmove[d] * t;
     b[d] = b0[d] + shift[d] + vmove[d] * t;
   }
 }
 
-void FixIceIndenter::post_force(int /*vflag*/)
+/* advance: a new step (the friction spring slides by v_t dt); else the
+   forces of the current step again (setup of a following run) */
+
+void FixIceIndenter::apply(bool advance)
 {
   double a[2], b[2];
   current_segment(a, b);
@@ -183,7 +200,7 @@ void FixIceIndenter::post_force(int /*vflag*/)
     const double dy = x[i][1] - (a[1] + s * ey);
     const double d = sqrt(dx * dx + dy * dy);
     if (d >= radius) {
-      if (xi) xi[i][0] = xi[i][1] = xi[i][2] = 0.0;    // out of contact: no memory
+      if (xi && advance) xi[i][0] = xi[i][1] = xi[i][2] = 0.0;    // out of contact: no memory
       continue;
     }
     double nx, ny;    // normal from the segment to the node
@@ -206,15 +223,17 @@ void FixIceIndenter::post_force(int /*vflag*/)
       // tangential spring on the sliding displacement, capped by mu fn
       const double tx = -ny, ty = nx;
       const double vt = vrx * tx + vry * ty;
-      double xt = xi[i][0] * tx + xi[i][1] * ty + vt * dt;    // in the current tangent
+      double xt = xi[i][0] * tx + xi[i][1] * ty + (advance ? vt * dt : 0.0);    // in the current tangent
       double ft = -kt * xt;
       const double fmax = mu * fn;
       if (fabs(ft) > fmax) {    // slip: the spring stays at the Coulomb bound
         ft = (ft > 0.0) ? fmax : -fmax;
         xt = -ft / kt;
       }
-      xi[i][0] = xt * tx;
-      xi[i][1] = xt * ty;
+      if (advance) {
+        xi[i][0] = xt * tx;
+        xi[i][1] = xt * ty;
+      }
       fx += ft * tx;
       fy += ft * ty;
     }
@@ -247,7 +266,7 @@ double FixIceIndenter::compute_vector(int n)
 void FixIceIndenter::write_restart(FILE *fp)
 {
   // where the segment is now, so that a restart keeps it there
-  const double t = (update->ntimestep - shiftstep) * update->dt;
+  const double t = (update->ntimestep - shiftstep) * dtlast;
   double list[3];
   for (int d = 0; d < 3; d++) list[d] = shift[d] + vmove[d] * t;
   if (comm->me == 0) {

@@ -48,12 +48,14 @@ class FixIceIndenter : public Fix {
   double vmove[3];         // segment velocity
   double shift[3];         // displacement of the segment so far
   bigint shiftstep;        // the step at which shift applies
+  double dtlast;           // the time step the segment moves with
   double esum, fsum[4], fall[4];
   int force_flag;
   double **xi;             // per atom: tangential spring elongation (friction)
   int nmax_xi;
 
   void current_segment(double *a, double *b);
+  void apply(bool advance);
 };
 
 }    // namespace LAMMPS_NS
