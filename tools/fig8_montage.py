@@ -30,6 +30,9 @@ import re
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import ave_time  # noqa: E402
 import matplotlib
 
 matplotlib.use("Agg")
@@ -45,18 +48,10 @@ def step_of(path):
 
 
 def read_data(path):
-    rows = []
-    with open(path) as fh:
-        for line in fh:
-            s = line.strip()
-            if not s or s.startswith("#"):
-                continue
-            p = s.split()
-            if len(p) >= 6:
-                rows.append([float(x) for x in p[:6]])
-    if not rows:
+    try:
+        return ave_time.read(path)[1]
+    except ValueError:
         sys.exit("fig8_montage.py: no data in %s" % path)
-    return np.array(rows)
 
 
 def content_box(img, bg_tol=0.02):

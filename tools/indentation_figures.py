@@ -45,6 +45,9 @@ import re
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import ave_time  # noqa: E402
 import matplotlib
 
 matplotlib.use("Agg")
@@ -56,19 +59,10 @@ W_INDENTOR = 6.0   # m, set from --w in main()
 
 def read_run(path):
     """dict of arrays t, d, s (Pa), c (1/m), nb of one data file."""
-    rows = []
-    with open(path) as fh:
-        for line in fh:
-            s = line.strip()
-            if not s or s.startswith("#"):
-                continue
-            parts = s.split()
-            if len(parts) < 6:
-                continue
-            rows.append([float(x) for x in parts[:6]])
-    if not rows:
+    try:
+        _, a = ave_time.read(path)    # TimeStep time disp stress crack broken
+    except ValueError:
         sys.exit("indentation_figures.py: no data in %s" % path)
-    a = np.array(rows)
     return {"path": path, "t": a[:, 1], "d": a[:, 2], "s": a[:, 3], "c": a[:, 4], "nb": a[:, 5]}
 
 

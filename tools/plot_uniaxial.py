@@ -31,6 +31,9 @@ import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import ave_time  # noqa: E402
 import matplotlib
 
 matplotlib.use("Agg")
@@ -42,32 +45,9 @@ NAMES = {"time": "v_t", "stress": "v_stress", "axial": "v_eax", "lateral": "v_el
 
 def read_columns(path):
     """Return time, stress, axial, lateral strain arrays of one file."""
-    header = None
-    rows = []
-    with open(path) as fh:
-        for line in fh:
-            s = line.strip()
-            if not s:
-                continue
-            if s.startswith("#"):
-                words = s.lstrip("#").split()
-                if rows == [] and all(n in words for n in NAMES.values()):
-                    header = words
-                continue
-            rows.append([float(w) for w in s.split()])
-    if not rows:
-        raise ValueError(f"{path}: no data lines")
-    ncol = len(rows[0])
-    data = np.array([r for r in rows if len(r) == ncol])
-    if header is not None and len(header) == ncol:
-        idx = [header.index(NAMES[k]) for k in ("time", "stress", "axial", "lateral")]
-    elif ncol == 5:    # TimeStep time stress axial lateral
-        idx = [1, 2, 3, 4]
-    elif ncol == 4:    # time stress axial lateral
-        idx = [0, 1, 2, 3]
-    else:
-        raise ValueError(f"{path}: expected 4 or 5 columns (time stress axial lateral), got {ncol}")
-    return tuple(data[:, i] for i in idx)
+    names = [NAMES[k] for k in ("time", "stress", "axial", "lateral")]
+    # without a header: TimeStep time stress axial lateral, or time stress axial lateral
+    return ave_time.columns(path, names, {5: [1, 2, 3, 4], 4: [0, 1, 2, 3]})
 
 
 def analyse(t, stress, axial, lateral, fit_lo, fit_hi):

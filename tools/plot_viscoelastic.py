@@ -36,9 +36,13 @@ Usage (Debian's python3, numpy and matplotlib, Agg backend):
 
 import argparse
 import math
+import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import ave_time  # noqa: E402
 import matplotlib
 
 matplotlib.use("Agg")
@@ -50,27 +54,8 @@ TF_POROSITIES = (0.0, 20.0, 60.0, 120.0)   # ppt
 
 def read_columns(path):
     """time, stress, axial, lateral strain arrays of one file."""
-    header = None
-    rows = []
-    with open(path) as fh:
-        for line in fh:
-            s = line.strip()
-            if not s:
-                continue
-            if s.startswith("#"):
-                words = s.lstrip("#").split()
-                if not rows and all(n in words for n in NAMES.values()):
-                    header = words
-                continue
-            rows.append([float(w) for w in s.split()])
-    if not rows:
-        raise ValueError(f"{path}: no data lines")
-    a = np.array(rows)
-    if header is not None and len(header) == a.shape[1]:
-        idx = {k: header.index(v) for k, v in NAMES.items()}
-    else:   # TimeStep time stress axial lateral
-        idx = {"time": 1, "stress": 2, "axial": 3, "lateral": 4}
-    return (a[:, idx["time"]], a[:, idx["stress"]], a[:, idx["axial"]], a[:, idx["lateral"]])
+    names = [NAMES[k] for k in ("time", "stress", "axial", "lateral")]
+    return ave_time.columns(path, names, {5: [1, 2, 3, 4]})   # TimeStep time stress axial lateral
 
 
 def analyse(path, plateau_from):
