@@ -21,7 +21,14 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
 
 option(ICELATTICE_PLUGIN_ONLY "Build only the plugin (no link against liblammps)" OFF)
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (or its src/) whose headers to use")
-set(ICELATTICE_CACHE_DIR "$ENV{HOME}/.cache/icelattice" CACHE PATH
+set(ICELATTICE_TEST_LMP "" CACHE FILEPATH
+    "Run the test suite with this LAMMPS executable, loading the plugin (with ICELATTICE_PLUGIN_ONLY)")
+if(DEFINED ENV{ICELATTICE_CACHE_DIR})
+  set(_cache_default "$ENV{ICELATTICE_CACHE_DIR}")
+else()
+  set(_cache_default "$ENV{HOME}/.cache/icelattice")
+endif()
+set(ICELATTICE_CACHE_DIR "${_cache_default}" CACHE PATH
     "Where fetched LAMMPS sources are kept")
 
 find_package(MPI REQUIRED COMPONENTS CXX)
@@ -116,6 +123,9 @@ if(NOT ICELATTICE_PLUGIN_ONLY)
   add_executable(lmp_ice src/main.cpp ${_clear_src} $<TARGET_OBJECTS:icelattice_styles>)
   target_link_libraries(lmp_ice PRIVATE icelattice_styles ${LAMMPS_LIBRARY})
 
+  enable_testing()
+  add_subdirectory(tests)
+elseif(ICELATTICE_TEST_LMP)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -5,14 +5,25 @@ if(NOT ICE_PYTHON)
   find_program(ICE_PYTHON NAMES python3 REQUIRED)
 endif()
 
-set(ICE_TESTS uniaxial energy break cracks restart mpi bad_input python viscoelastic viscoelastic_lattice clear energy_balance indenter indentation)
+set(ICE_TESTS uniaxial energy break cracks restart mpi bad_input viscoelastic viscoelastic_lattice clear energy_balance indenter indentation)
+set(_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+if(ICELATTICE_TEST_LMP)
+  # the same tests against another LAMMPS, which loads the plugin with `plugin load`
+  set(_lmp_env "ICE_LMP=${CMAKE_CURRENT_SOURCE_DIR}/lmp_with_plugin.py;ICE_TEST_LMP=${ICELATTICE_TEST_LMP};ICE_TEST_PLUGIN=$<TARGET_FILE:icelatticeplugin>")
+else()
+  set(_lmp_env "ICE_LMP=$<TARGET_FILE:lmp_ice>;ICELATTICE_PLUGIN=$<TARGET_FILE:icelatticeplugin>")
+  list(APPEND ICE_TESTS python)    # Debian's python3-lammps: the 2021 library
+endif()
 foreach(t ${ICE_TESTS})
   add_test(NAME ${t} COMMAND ${ICE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(${t} PROPERTIES TIMEOUT 600 ENVIRONMENT
-    "ICE_LMP=$<TARGET_FILE:lmp_ice>;ICELATTICE_PLUGIN=$<TARGET_FILE:icelatticeplugin>;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  set_tests_properties(${t} PROPERTIES TIMEOUT 600 ENVIRONMENT "${_lmp_env};${_mpi_env}")
 endforeach()
 set_tests_properties(mpi PROPERTIES PROCESSORS 2)
+
+if(ICELATTICE_TEST_LMP)
+  return()    # the compile check and the solver test belong to the default build
+endif()
 
 # the same sources compile against LAMMPS 4 Feb 2025 (Debian trixie's source package)
 add_test(NAME compile_lammps2025

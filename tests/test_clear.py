@@ -1,7 +1,12 @@
 """`clear` in the middle of a deck: the IceLattice styles stay usable in lmp_ice
 (ice/brittle before it, ice/viscoelastic and compute ice/cracks after it), and the
-bond energies on both sides are the force law's."""
+bond energies on both sides are the force law's. In a LAMMPS that loads the plugin
+(suite configured with ICELATTICE_TEST_LMP), `clear` unloads plugin styles there too:
+the deck repeats `plugin load` after it, as doc/README.md says users must."""
+import os
 from icetest import check, finish, run, workdir
+
+RELOAD = f"plugin load {os.environ['ICE_TEST_PLUGIN']}\n" if os.environ.get("ICE_TEST_PLUGIN") else ""
 
 SETUP = """
 units si
@@ -23,7 +28,7 @@ set atom 2 x 1.001
 run 0
 print "BEFORE pe = $(pe)"
 clear
-""" + SETUP + """
+""" + RELOAD + SETUP + """
 bond_style ice/viscoelastic
 bond_coeff 1 1e9 1.9e7 3 inf
 compute c all ice/cracks
