@@ -98,21 +98,21 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
       state->set(n, State::RATE_W, step.w);
       // the dashpot's work in this step: its force times its elongation
       if (tally) state->add_energy(n, State::E_DAMP, fs * (step.dv - s[State::DELTA_V_OLD]));
-      ebond = 0.5 * fs * fs / k[type];    // energy stored in the spring
       if (fs > ft[type]) {    // breaks at the end of the step: its spring lets go
         state->set(n, State::STATUS, State::BROKEN);
         intact = false;
-        if (tally_energy) state->add_energy(n, State::E_BREAK, ebond);
+        if (tally_energy) state->add_energy(n, State::E_BREAK, 0.5 * fs * fs / k[type]);
       }
     }
     if (!intact) {
       // the spring alone, on its own elongation (delta_v frozen), compression only
       const double e = delta - sbase[soff[n] + State::DELTA_V];
       fs = (e < 0.0) ? k[type] * e : 0.0;
-      ebond = 0.5 * fs * fs / k[type];
     }
 
     const double fbond = (r > 0.0) ? -fs / r : 0.0;
+    // energy stored in the spring, fs^2/(2k), only when it is tallied
+    if (evflag) ebond = 0.5 * fs * fs / k[type];
     if (newton_bond || i1 < nlocal) {
       f[i1][0] += delx * fbond;
       f[i1][1] += dely * fbond;
