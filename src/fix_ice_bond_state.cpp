@@ -13,6 +13,7 @@
 #include "force.h"
 #include "memory.h"
 #include "neighbor.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstring>
@@ -193,6 +194,21 @@ void FixIceBondState::map_bondlist()
     }
     r0c[n] = state[0][off1[n] + R0];
     statusc[n] = (unsigned char) state[0][off1[n] + STATUS];
+
+    // a run that goes unstable: stop with the likely cause, not with NaN or lost atoms
+    if (statusc[n] == INTACT) {
+      const double delx = x[i1][0] - x[i2][0];
+      const double dely = x[i1][1] - x[i2][1];
+      const double delz = x[i1][2] - x[i2][2];
+      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      if (!(r <= BLOWUP * r0c[n] + BLOWUP_ABS))
+        error->one(FLERR,
+                   "Fix ice/bond/state: intact bond {}-{} is {} m long, {:.3g} times its rest "
+                   "length, at step {}: the run has gone unstable. The likely cause is a time step "
+                   "above the critical one (see the bond style's 'critical time step' line at "
+                   "setup): reduce the timestep, or raise the node masses or lower the stiffness",
+                   tag[i1], tag[i2], r, r / MAX(r0c[n], 1e-300), update->ntimestep);
+    }
   }
 }
 
