@@ -255,6 +255,7 @@ void BondIceBrittle::init_style()
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i] && b[i] > 0.0) needs_ghost_velocity = true;
   IceBondBase::init_style();
+  state->check_blowup = 1;    // an elastic element stretched 10-fold means the run blew up
 }
 
 void BondIceBrittle::write_restart(FILE *fp)

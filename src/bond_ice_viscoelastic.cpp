@@ -127,6 +127,12 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
   }
 }
 
+void BondIceViscoelastic::init_style()
+{
+  IceBondBase::init_style();
+  state->check_blowup = 0;    // creep may take an element far beyond its rest length
+}
+
 void BondIceViscoelastic::allocate()
 {
   allocated = 1;

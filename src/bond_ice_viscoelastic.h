@@ -25,6 +25,7 @@ class BondIceViscoelastic : public IceBondBase {
   ~BondIceViscoelastic() override;
   void compute(int, int) override;
   void coeff(int, char **) override;
+  void init_style() override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_data(FILE *) override;

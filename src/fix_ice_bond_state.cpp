@@ -22,7 +22,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr)
+    Fix(lmp, narg, arg), check_blowup(0), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr)
 {
   if (narg != 4) error->all(FLERR, "Illegal fix ice/bond/state command: expected 1 argument (nvalues)");
   nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -196,18 +196,19 @@ void FixIceBondState::map_bondlist()
     statusc[n] = (unsigned char) state[0][off1[n] + STATUS];
 
     // a run that goes unstable: stop with the likely cause, not with NaN or lost atoms
-    if (statusc[n] == INTACT) {
+    if (check_blowup && statusc[n] == INTACT) {
       const double delx = x[i1][0] - x[i2][0];
       const double dely = x[i1][1] - x[i2][1];
       const double delz = x[i1][2] - x[i2][2];
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
-      if (!(r <= BLOWUP * r0c[n] + BLOWUP_ABS))
+      const double elastic = fabs(r - r0c[n]);
+      if (!(elastic <= BLOWUP * r0c[n] + BLOWUP_ABS))
         error->one(FLERR,
-                   "Fix ice/bond/state: intact bond {}-{} is {} m long, {:.3g} times its rest "
-                   "length, at step {}: the run has gone unstable. The likely cause is a time step "
+                   "Fix ice/bond/state: intact bond {}-{} is {} m long, stretched by "
+                   "{:.3g} times its rest length, at step {}: the run has gone unstable. The likely cause is a time step "
                    "above the critical one (see the bond style's 'critical time step' line at "
                    "setup): reduce the timestep, or raise the node masses or lower the stiffness",
-                   tag[i1], tag[i2], r, r / MAX(r0c[n], 1e-300), update->ntimestep);
+                   tag[i1], tag[i2], r, elastic / MAX(r0c[n], 1e-300), update->ntimestep);
     }
   }
 }

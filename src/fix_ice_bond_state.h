@@ -65,9 +65,11 @@ class FixIceBondState : public Fix {
   int maxsize_restart() override;
 
   int nvalues;    // values per bond
-  // an intact bond longer than BLOWUP r0 + BLOWUP_ABS at a neighbour-list build stops the
-  // run as unstable (no ice element survives such a stretch)
+  // with check_blowup (set by ice/brittle), an intact bond stretched or compressed by
+  // more than BLOWUP r0 + BLOWUP_ABS at a neighbour-list build stops the run as unstable
+  // (no elastic ice element survives that; a visco-elastic one may creep that far)
   static constexpr double BLOWUP = 10.0, BLOWUP_ABS = 1e-6;
+  int check_blowup;
 
   // Per bond-list entry n, for force loops: rest length and status, copied
   // into contiguous arrays after each neighbour-list build (reading them costs
