@@ -163,3 +163,20 @@ thermo ${every}
 thermo_style custom step atoms bonds c_cr[1] c_cr[2] c_cr[3] pe ke f_ftop[2]
 thermo_modify norm no format float %.15g lost error
 """
+
+
+def two_atoms(x2=1.0, mass=788.0, special=""):
+    """A deck that makes two atoms (at x = 0 and x = x2) joined by one bond of type 1."""
+    return f"""
+units si
+dimension 2
+boundary s s p
+atom_style bond
+atom_modify map array
+region box block -5 5 -5 5 -0.5 0.5
+create_box 1 box bond/types 1 extra/bond/per/atom 1
+create_atoms 1 single 0.0 0.0 0.0 units box
+create_atoms 1 single {x2} 0.0 0.0 units box
+mass 1 {mass}
+create_bonds single/bond 1 1 2 {special}
+"""

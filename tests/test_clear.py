@@ -4,22 +4,11 @@ bond energies on both sides are the force law's. In a LAMMPS that loads the plug
 (suite configured with ICELATTICE_TEST_LMP), `clear` unloads plugin styles there too:
 the deck repeats `plugin load` after it, as doc/README.md says users must."""
 import os
-from icetest import check, finish, run, workdir
+from icetest import check, finish, run, two_atoms, workdir
 
 RELOAD = f"plugin load {os.environ['ICE_TEST_PLUGIN']}\n" if os.environ.get("ICE_TEST_PLUGIN") else ""
 
-SETUP = """
-units si
-dimension 2
-boundary s s p
-atom_style bond
-region box block -5 5 -5 5 -0.5 0.5
-create_box 1 box bond/types 1 extra/bond/per/atom 1
-create_atoms 1 single 0.0 0.0 0.0 units box
-create_atoms 1 single 1.0 0.0 0.0 units box
-mass 1 1.0
-create_bonds single/bond 1 1 2
-"""
+SETUP = two_atoms(mass=1.0)
 deck = SETUP + """
 bond_style ice/brittle
 bond_coeff 1 1e9 0 inf

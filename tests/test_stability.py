@@ -6,7 +6,7 @@ dt_crit = sqrt(2/3) sqrt(m/k) of the regular triangular lattice):
 - strength 0: every bond breaks in the first step in which it is in tension;
 - coincident nodes (a bond of zero rest length): finite forces and energies."""
 import math
-from icetest import LATTICE, check, finish, run, thermo, workdir
+from icetest import LATTICE, check, finish, run, thermo, two_atoms, workdir
 
 wd = workdir("stability")
 m, k = 788.0, 1.0e9
@@ -38,18 +38,7 @@ rows = thermo(out)
 check(rc == 0 and rows[1]["c_cr[1]"] > 0 and rows[-1]["c_cr[1]"] <= rows[-1]["c_cr[1]"] + rows[-1]["c_cr[3]"],
       f"Ft = 0: {int(rows[1]['c_cr[1]'])} bonds break in the first step, {int(rows[-1]['c_cr[1]'])} after 5 steps")
 
-ZERO = """
-units si
-dimension 2
-boundary s s p
-atom_style bond
-atom_modify map array
-region box block -5 5 -5 5 -0.5 0.5
-create_box 1 box bond/types 1 extra/bond/per/atom 1
-create_atoms 1 single 0.0 0.0 0.0 units box
-create_atoms 1 single 0.0 0.0 0.0 units box
-mass 1 788.0
-create_bonds single/bond 1 1 2 special no
+ZERO = two_atoms(x2=0.0, special="special no") + """
 bond_style ice/brittle
 bond_coeff 1 1e9 0 inf
 velocity all set 0.0 0.0 0.0 units box

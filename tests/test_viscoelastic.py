@@ -9,20 +9,9 @@
 """
 import math
 import os
-from icetest import check, finish, run, thermo, workdir
+from icetest import check, finish, run, thermo, two_atoms, workdir
 
-DECK = """
-units si
-dimension 2
-boundary s s p
-atom_style bond
-atom_modify map array
-region box block -5 5 -5 5 -0.5 0.5
-create_box 1 box bond/types 1 extra/bond/per/atom 1
-create_atoms 1 single 0.0 0.0 0.0 units box
-create_atoms 1 single 1.0 0.0 0.0 units box
-mass 1 788.0
-create_bonds single/bond 1 1 2
+DECK = two_atoms() + """
 bond_style ice/viscoelastic
 bond_coeff 1 ${k} ${B} 3 inf
 group a1 id 1
