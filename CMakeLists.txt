@@ -125,6 +125,15 @@ if(NOT ICELATTICE_PLUGIN_ONLY)
 
   enable_testing()
   add_subdirectory(tests)
+
+  # cmake --install build [--prefix P]: lmp_ice, the plugin, and the Python module with
+  # the plugin beside it (icelattice.register() finds it there), for Debian's python3
+  include(GNUInstallDirs)
+  set(ICELATTICE_PYTHON_DIR "lib/python3/dist-packages" CACHE STRING "Python module folder (under the prefix)")
+  install(TARGETS lmp_ice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS icelatticeplugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/icelattice)
+  install(FILES python/icelattice.py DESTINATION ${ICELATTICE_PYTHON_DIR})
+  install(TARGETS icelatticeplugin LIBRARY DESTINATION ${ICELATTICE_PYTHON_DIR})
 elseif(ICELATTICE_TEST_LMP)
   enable_testing()
   add_subdirectory(tests)
