@@ -18,7 +18,6 @@
 #include "fix_ice_bond_state.h"
 #include "force.h"
 #include "ice_bond_base.h"
-#include "modify.h"
 #include "update.h"
 
 #include <cmath>
@@ -47,9 +46,7 @@ void ComputeIceCracks::compute_vector()
 {
   invoked_vector = update->ntimestep;
 
-  FixIceBondState *state = nullptr;
-  const int ifix = modify->find_fix(IceBondBase::STATE_FIX_ID);
-  if (ifix >= 0) state = dynamic_cast<FixIceBondState *>(modify->fix[ifix]);
+  FixIceBondState *state = IceBondBase::find_state(modify);
 
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;

@@ -16,7 +16,6 @@
 #include "ice_bond_base.h"
 #include "ice_compat.h"
 #include "memory.h"
-#include "modify.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -49,8 +48,7 @@ void ComputeIceCracksAtom::compute_peratom()
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) nbroken[i] = 0.0;
 
-  const int ifix = modify->find_fix(IceBondBase::STATE_FIX_ID);
-  auto state = (ifix >= 0) ? dynamic_cast<FixIceBondState *>(modify->fix[ifix]) : nullptr;
+  FixIceBondState *state = IceBondBase::find_state(modify);
   const int newton_bond = force->newton_bond;
   int *num_bond = atom->num_bond;
   int **bond_type = atom->bond_type;

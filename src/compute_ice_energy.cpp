@@ -6,7 +6,8 @@
    compute (or another compute ice/energy) was defined, summed over the atoms
    of the group (each bond's share is kept with its atoms, so it migrates and
    goes into restart files):
-     [1] by the dashpots (and by broken elements letting go of their spring),
+     [1] by the dashpots (ice/brittle also counts here the spring energy a broken
+         element loses while it opens with its force clipped to 0),
      [2] released by breaking (the element's elastic energy when it broke),
      [3] the sum of both.
    With it, work done on the ice = elastic (ebond) + kinetic (ke) + [3].
@@ -21,7 +22,6 @@
 #include "fix_ice_bond_state.h"
 #include "force.h"
 #include "ice_bond_base.h"
-#include "modify.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -54,8 +54,7 @@ void ComputeIceEnergy::compute_vector()
 {
   invoked_vector = update->ntimestep;
   double local[3] = {0.0, 0.0, 0.0};
-  const int ifix = modify->find_fix(IceBondBase::STATE_FIX_ID);
-  auto state = (ifix >= 0) ? dynamic_cast<FixIceBondState *>(modify->fix[ifix]) : nullptr;
+  FixIceBondState *state = IceBondBase::find_state(modify);
   if (state && state->array_atom) {
     int *mask = atom->mask;
     for (int i = 0; i < atom->nlocal; i++) {

@@ -28,6 +28,12 @@ IceBondBase::IceBondBase(LAMMPS *lmp) :
 {
 }
 
+FixIceBondState *IceBondBase::find_state(Modify *modify)
+{
+  const int ifix = modify->find_fix(STATE_FIX_ID);
+  return (ifix >= 0) ? dynamic_cast<FixIceBondState *>(modify->fix[ifix]) : nullptr;
+}
+
 double IceBondBase::step_dt(bool &newstep)
 {
   newstep = update->ntimestep != laststep;
@@ -81,12 +87,9 @@ void IceBondBase::init_style()
 
   report_time_step();
 
-  int ifix = modify->find_fix(STATE_FIX_ID);
-  if (ifix < 0) {
+  if (modify->find_fix(STATE_FIX_ID) < 0)
     modify->add_fix(fmt::format("{} all ice/bond/state {}", STATE_FIX_ID, NVALUES));
-    ifix = modify->find_fix(STATE_FIX_ID);
-  }
-  state = dynamic_cast<FixIceBondState *>(modify->fix[ifix]);
+  state = find_state(modify);
   if (!state || state->nvalues < NVALUES)
     error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond state",
                style_name, STATE_FIX_ID);

@@ -26,6 +26,8 @@ class IceBondBase : public Bond {
   static constexpr int NVALUES = 5;    // r0, status, delta_v, delta_v_old, rate_w
 
   FixIceBondState *state;
+  // the per-bond state fix of this LAMMPS instance, or nullptr before the first run
+  static FixIceBondState *find_state(class Modify *modify);
   int tally_energy;    // 1: tally dissipated energy (set by compute ice/energy)
 
  protected:

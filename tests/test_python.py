@@ -3,7 +3,7 @@ lammps.lammps() (Debian's python3-lammps); a bond's energy and force from it mat
 the force law, read back through LAMMPS's Python API."""
 import os
 import sys
-from icetest import ROOT, check, finish, workdir
+from icetest import ROOT, check, finish, two_atoms, workdir
 
 sys.path.insert(0, os.path.join(ROOT, "python"))
 os.environ.setdefault("ICELATTICE_PLUGIN", os.path.join(os.path.dirname(os.environ.get(
@@ -15,24 +15,12 @@ os.chdir(workdir("python"))
 lmp = lammps(cmdargs=["-log", "none", "-screen", "none"])
 icelattice.register(lmp)
 k, r0, r = 1.0e9, 1.0, 1.0001
-lmp.commands_string(f"""
-units si
-dimension 2
-boundary f f p
-atom_style bond
-atom_modify map array
-region box block -5 5 -5 5 -0.5 0.5
-create_box 1 box bond/types 1 extra/bond/per/atom 1
-create_atoms 1 single 0.0 0.0 0.0 units box
-create_atoms 1 single {r0} 0.0 0.0 units box
-mass 1 788.0
-create_bonds single/bond 1 1 2
+lmp.commands_string(two_atoms(x2=r0) + f"""
 bond_style ice/brittle
 bond_coeff 1 {k} 0.0 inf
 compute cr all ice/cracks
 thermo_style custom step pe c_cr[3]
 run 0
-displace_atoms all move 0.0 0.0 0.0 units box
 set atom 2 x {r}
 run 0
 """)
