@@ -17,6 +17,10 @@ template <class T> static void *plugin_bond(void *lmp)
 {
   return (void *) icelattice_bond_creator<T>((LAMMPS *) lmp);
 }
+template <class T> static void *plugin_pair(void *lmp)
+{
+  return (void *) icelattice_pair_creator<T>((LAMMPS *) lmp);
+}
 template <class T> static void *plugin_fix(void *lmp, int narg, char **arg)
 {
   return (void *) icelattice_fix_creator<T>((LAMMPS *) lmp, narg, arg);
@@ -40,6 +44,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 #define ICE_BOND(name, Class, info)              \
   ICE_STYLE("bond", name, info)                  \
   plugin.creator.v1 = (lammpsplugin_factory1 *) &plugin_bond<Class>; \
+  (*reg)(&plugin, lmp);
+#define ICE_PAIR(name, Class, info)              \
+  ICE_STYLE("pair", name, info)                  \
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &plugin_pair<Class>; \
   (*reg)(&plugin, lmp);
 #define ICE_FIX(name, Class, info)               \
   ICE_STYLE("fix", name, info)                   \

@@ -17,11 +17,13 @@ using namespace LAMMPS_NS;
 void icelattice_register(LAMMPS *lmp)
 {
 #define ICE_BOND(name, Class, info) (*lmp->force->bond_map)[name] = &icelattice_bond_creator<Class>;
+#define ICE_PAIR(name, Class, info) (*lmp->force->pair_map)[name] = &icelattice_pair_creator<Class>;
 #define ICE_FIX(name, Class, info) (*lmp->modify->fix_map)[name] = &icelattice_fix_creator<Class>;
 #define ICE_COMPUTE(name, Class, info) \
   (*lmp->modify->compute_map)[name] = &icelattice_compute_creator<Class>;
   ICELATTICE_STYLES
 #undef ICE_BOND
+#undef ICE_PAIR
 #undef ICE_FIX
 #undef ICE_COMPUTE
 }

@@ -18,7 +18,9 @@
 #include "fix_ice_drive.h"
 #include "fix_ice_indenter.h"
 
-// ICE_BOND / ICE_FIX / ICE_COMPUTE (style name, class, one-line description)
+#include "pair.h"
+
+// ICE_BOND / ICE_PAIR / ICE_FIX / ICE_COMPUTE (style name, class, one-line description)
 #define ICELATTICE_STYLES                                                                 \
   ICE_BOND("ice/brittle", LAMMPS_NS::BondIceBrittle, "brittle spring-dashpot ice element") \
   ICE_BOND("ice/viscoelastic", LAMMPS_NS::BondIceViscoelastic,                              \
@@ -31,6 +33,10 @@
   ICE_COMPUTE("ice/energy", LAMMPS_NS::ComputeIceEnergy, "energy dissipated by ice bonds")
 
 template <class T> LAMMPS_NS::Bond *icelattice_bond_creator(LAMMPS_NS::LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+template <class T> LAMMPS_NS::Pair *icelattice_pair_creator(LAMMPS_NS::LAMMPS *lmp)
 {
   return new T(lmp);
 }
