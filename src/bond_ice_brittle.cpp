@@ -135,6 +135,8 @@ template <int EVFLAG, int NEWTON_BOND, int DASHPOT, int TALLY> void BondIceBritt
   const TypeCoeff *__restrict const coeff = coeffs.data();
   const double *__restrict const r0 = state->r0_list();
   const unsigned char *const status = state->status_list();    // set() writes it
+  const bool handover = state->handover;
+  const int *const atype = atom->type;
 
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[3 * n];
@@ -173,7 +175,11 @@ template <int EVFLAG, int NEWTON_BOND, int DASHPOT, int TALLY> void BondIceBritt
       // the spring's energy in tension is released
       if (TALLY && dr > 0.0) state->add_energy(n, State::E_BREAK, 0.5 * c.k * dr * dr);
     }
-    if (!intact) fs = (dr < 0.0) ? std::min(0.0, fs) : 0.0;    // compression only
+    if (!intact) {
+      fs = (dr < 0.0) ? std::min(0.0, fs) : 0.0;    // compression only
+      // separated beyond reach: over to the contacts (pair ice/contact), for good
+      if (handover && dr > 0.0) state->hand_over(n, r * r, atype[i1], atype[i2]);
+    }
     if (TALLY) tally_dissipation(n, c, intact, dr, rdot, fs);
 
     // tension pulls the atoms together: f1 = -fs (x1 - x2) / r = -f2
@@ -260,6 +266,7 @@ void BondIceBrittle::init_style()
 
 void BondIceBrittle::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   fwrite(&k[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&b[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&ft[1], sizeof(double), atom->nbondtypes, fp);
@@ -267,6 +274,7 @@ void BondIceBrittle::write_restart(FILE *fp)
 
 void BondIceBrittle::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   if (comm->me == 0) {
     utils::sfread(FLERR, &k[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);

@@ -64,6 +64,7 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
   const unsigned char *const status = state->status_list();
   const double *const sbase = state->base();
   const int *const soff = state->offset();
+  const bool handover = state->handover;
   // a new step starts from the viscous elongation at the end of the previous
   // one; a second call for the same step (the setup of a following run, or
   // after read_restart) starts again from the same value
@@ -108,6 +109,8 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
       // the spring alone, on its own elongation (delta_v frozen), compression only
       const double e = delta - sbase[soff[n] + State::DELTA_V];
       fs = (e < 0.0) ? k[type] * e : 0.0;
+      // separated beyond reach: over to the contacts (pair ice/contact), for good
+      if (handover && e >= 0.0) state->hand_over(n, r * r, atom->type[i1], atom->type[i2]);
     }
 
     const double fbond = (r > 0.0) ? -fs / r : 0.0;
@@ -169,6 +172,7 @@ void BondIceViscoelastic::coeff(int narg, char **arg)
 
 void BondIceViscoelastic::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   write_step(fp);
   fwrite(&k[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&B[1], sizeof(double), atom->nbondtypes, fp);
@@ -178,6 +182,7 @@ void BondIceViscoelastic::write_restart(FILE *fp)
 
 void BondIceViscoelastic::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   read_step(fp);
   allocate();
   double *arrays[4] = {k, B, nexp, ft};

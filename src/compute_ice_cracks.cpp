@@ -55,9 +55,6 @@ void ComputeIceCracks::compute_vector()
   int *num_bond = atom->num_bond;
   int **bond_type = atom->bond_type;
   tagint **bond_atom = atom->bond_atom;
-  // the dual-cell face that a broken bond of rest length r0 cuts, per r0^(dim-1)
-  const bool is3d = domain->dimension == 3;
-  const double face = is3d ? 1.0 / (2.0 * sqrt(2.0)) : 1.0 / sqrt(3.0);
 
   double local[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
@@ -72,15 +69,22 @@ void ComputeIceCracks::compute_vector()
       const int j = atom->map(jtag);
       if (j >= 0 && !(mask[j] & groupbit)) continue;
       const double *s = state ? state->find(i, jtag) : nullptr;
-      if (s && s[FixIceBondState::STATUS] == FixIceBondState::BROKEN) {
-        const double r0 = s[FixIceBondState::R0];
+      if (s && s[FixIceBondState::STATUS] >= FixIceBondState::BROKEN) {
         local[0] += 1.0;
-        local[1] += face * (is3d ? r0 * r0 : r0);
+        local[1] += state->crack_measure(s[FixIceBondState::R0]);
       } else {
         local[2] += 1.0;
       }
     }
   }
+  // bonds removed at the hand-over to contacts: half of each with each of its atoms
+  if (state)
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const double *acc = state->array_atom[i];
+      local[0] += 0.5 * acc[FixIceBondState::N_REMOVED];
+      local[1] += acc[FixIceBondState::L_REMOVED];
+    }
   MPI_Allreduce(local, vector, 3, MPI_DOUBLE, MPI_SUM, world);
 }
 

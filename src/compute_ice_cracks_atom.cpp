@@ -58,7 +58,7 @@ void ComputeIceCracksAtom::compute_peratom()
       for (int m = 0; m < num_bond[i]; m++) {
         if (bond_type[i][m] <= 0) continue;
         const double *s = state->find(i, bond_atom[i][m]);
-        if (!s || s[FixIceBondState::STATUS] != FixIceBondState::BROKEN) continue;
+        if (!s || s[FixIceBondState::STATUS] < FixIceBondState::BROKEN) continue;
         nbroken[i] += 1.0;
         // newton_bond on: the partner does not list the bond; count it there too
         if (newton_bond) {
@@ -68,6 +68,9 @@ void ComputeIceCracksAtom::compute_peratom()
       }
   }
   if (newton_bond) IceLattice::reverse_comm(comm, this);
+  // and the bonds removed at the hand-over to contacts
+  if (state)
+    for (int i = 0; i < atom->nlocal; i++) nbroken[i] += state->array_atom[i][FixIceBondState::N_REMOVED];
   for (int i = 0; i < atom->nlocal; i++)
     if (!(atom->mask[i] & groupbit)) nbroken[i] = 0.0;
 }

@@ -9,20 +9,25 @@
 #include "fix_ice_bond_state.h"
 
 #include "atom.h"
+#include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), check_blowup(0), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr)
+    Fix(lmp, narg, arg), check_blowup(0), handover(0), handover_factor(1.5), contact_cutsq(nullptr),
+    nremoved(0), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr)
 {
   if (narg != 4) error->all(FLERR, "Illegal fix ice/bond/state command: expected 1 argument (nvalues)");
   nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -59,7 +64,116 @@ FixIceBondState::~FixIceBondState()
 
 int FixIceBondState::setmask()
 {
-  return POST_NEIGHBOR | MIN_POST_NEIGHBOR;
+  return PRE_EXCHANGE | MIN_PRE_EXCHANGE | POST_NEIGHBOR | MIN_POST_NEIGHBOR;
+}
+
+void FixIceBondState::setup_pre_exchange()
+{
+  remove_handed_over();
+}
+
+void FixIceBondState::pre_exchange()
+{
+  remove_handed_over();
+}
+
+void FixIceBondState::min_pre_exchange()
+{
+  remove_handed_over();
+}
+
+double FixIceBondState::crack_measure(double r0) const
+{
+  if (domain->dimension == 3) return r0 * r0 / (2.0 * sqrt(2.0));
+  return r0 / sqrt(3.0);
+}
+
+/* ----------------------------------------------------------------------
+   hand-over to contacts, at a reneighbouring (before atoms migrate): delete
+   the bonds marked REMOVED from the bond lists of their local atoms, and,
+   on every rank, each such pair from the 1-2 special lists of its local
+   atoms, so that the neighbour list built next holds the pair for the pair
+   style. 1-3 and 1-4 lists are left as they are: pair ice/contact requires
+   special_bonds lj 0 1 1, which weighs them as ordinary pairs.
+------------------------------------------------------------------------- */
+
+void FixIceBondState::remove_handed_over()
+{
+  if (!handover) return;
+  const int nlocal = atom->nlocal;
+  tagint *tag = atom->tag;
+  int *num_bond = atom->num_bond;
+  tagint **bond_atom = atom->bond_atom;
+  int **bond_type = atom->bond_type;
+
+  // (lower tag, higher tag, r0) of each bond removed here
+  std::vector<double> mine;
+  for (int i = 0; i < nlocal; i++)
+    for (int m = 0; m < num_bond[i]; m++) {
+      const tagint jtag = bond_atom[i][m];
+      double *v = find(i, jtag);
+      if (!v || v[STATUS] != REMOVED) continue;
+      mine.push_back((double) MIN(tag[i], jtag));
+      mine.push_back((double) MAX(tag[i], jtag));
+      mine.push_back(v[R0]);
+      // the state block goes, and the last bond takes the slot
+      double *block = v - 1;
+      for (int k = 0; k < stride; k++) block[k] = 0.0;
+      const int last = num_bond[i] - 1;
+      bond_atom[i][m] = bond_atom[i][last];
+      bond_type[i][m] = bond_type[i][last];
+      num_bond[i]--;
+      m--;
+    }
+
+  int nmine = (int) mine.size();
+  int nall = 0;
+  MPI_Allreduce(&nmine, &nall, 1, MPI_INT, MPI_SUM, world);
+  if (nall == 0) return;
+
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(nall);
+  MPI_Allgatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, world);
+
+  // with newton_bond off both atoms held the bond: count each pair once
+  std::vector<std::tuple<tagint, tagint, double>> pairs;
+  for (int q = 0; q < nall; q += 3)
+    pairs.emplace_back((tagint) all[q], (tagint) all[q + 1], all[q + 2]);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end(),
+                          [](const auto &a, const auto &b) {
+                            return std::get<0>(a) == std::get<0>(b) && std::get<1>(a) == std::get<1>(b);
+                          }),
+              pairs.end());
+
+  auto drop_special = [this](int i, tagint jtag) {
+    tagint *sp = atom->special[i];
+    int *ns = atom->nspecial[i];
+    for (int k = 0; k < ns[0]; k++)
+      if (sp[k] == jtag) {
+        for (int q = k; q < ns[2] - 1; q++) sp[q] = sp[q + 1];
+        ns[0]--;
+        ns[1]--;
+        ns[2]--;
+        return;
+      }
+  };
+  for (const auto &p : pairs) {
+    const tagint a = std::get<0>(p), b = std::get<1>(p);
+    const double half_crack = 0.5 * crack_measure(std::get<2>(p));
+    for (const auto &end : {std::make_pair(a, b), std::make_pair(b, a)}) {
+      const int i = atom->map(end.first);
+      if (i < 0 || i >= nlocal) continue;
+      drop_special(i, end.second);
+      state[i][nslot * stride + N_REMOVED] += 1.0;
+      state[i][nslot * stride + L_REMOVED] += half_crack;
+    }
+  }
+  atom->nbonds -= (bigint) pairs.size();
+  nremoved += (bigint) pairs.size();
 }
 
 void FixIceBondState::init()
@@ -154,12 +268,12 @@ void FixIceBondState::map_bondlist()
     for (int m = 0; m < num_bond[i]; m++) {
       if (bond_type[i][m] <= 0 || atom->map(bond_atom[i][m]) >= 0) continue;
       const double *v = find(i, bond_atom[i][m]);
-      if (!v || v[STATUS] != BROKEN)
+      if (!v || v[STATUS] < BROKEN || handover)
         error->one(FLERR,
-                   "Fix ice/bond/state: the atoms of intact bond {}-{} are farther apart than the "
-                   "ghost-atom cutoff; increase it with comm_modify cutoff (or the time step is "
-                   "too large and the lattice blew up)",
-                   tag[i], bond_atom[i][m]);
+                   "Fix ice/bond/state: the atoms of {} bond {}-{} are farther apart than the "
+                   "ghost-atom cutoff; increase it with comm_modify cutoff (with pair ice/contact "
+                   "above handover x r0 + skin), or the time step is too large and the lattice blew up",
+                   (v && v[STATUS] >= BROKEN) ? "broken" : "intact", tag[i], bond_atom[i][m]);
     }
 
   for (int n = 0; n < nbondlist; n++) {
@@ -281,7 +395,8 @@ void FixIceBondState::unpack_restart(int nlocal, int nth)
   for (int s = 0; s < MIN(nslot, oldnslot); s++)
     for (int k = 0; k < MIN(stride, oldstride); k++)
       state[nlocal][s * stride + k] = buf[s * oldstride + k];
-  for (int k = 0; k < NENERGY; k++)
+  const int oldnacc = static_cast<int>(extra[nlocal][m]) - 3 - oldnslot * oldstride;
+  for (int k = 0; k < MIN(NENERGY, oldnacc); k++)
     state[nlocal][nslot * stride + k] = buf[oldnslot * oldstride + k];
 }
 

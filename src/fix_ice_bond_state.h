@@ -38,16 +38,22 @@ class FixIceBondState : public Fix {
   //  DELTA_V_OLD: at its start, RATE_W: the dashpot's |rate|^(1/n) in it, the
   //  warm start of the next step's solve; ice/viscoelastic)
   enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3, RATE_W = 4 };
-  // per-atom energy accumulators after the slots (J): dissipated by dashpots
-  // (and by broken elements letting go), released by breaking
-  enum { E_DAMP = 0, E_BREAK = 1, NENERGY = 2 };
-  // STATUS values
-  enum { UNSET = 0, INTACT = 1, BROKEN = 2 };
+  // per-atom accumulators after the slots: energy (J) dissipated by dashpots
+  // (and by broken elements letting go), energy released by breaking; bonds of
+  // the atom removed at the hand-over to contacts (count), and their crack
+  // length (m; 2-D) or area (m^2; 3-D), half of each bond's to each of its atoms
+  enum { E_DAMP = 0, E_BREAK = 1, N_REMOVED = 2, L_REMOVED = 3, NENERGY = 4 };
+  // STATUS values; REMOVED: a broken bond handed over to pair ice/contact, deleted
+  // (with its special-list entries) at the next reneighbouring
+  enum { UNSET = 0, INTACT = 1, BROKEN = 2, REMOVED = 3 };
 
   FixIceBondState(class LAMMPS *, int, char **);
   ~FixIceBondState() override;
   int setmask() override;
   void init() override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
+  void min_pre_exchange() override;
   void setup_post_neighbor() override;
   void post_neighbor() override;
   void min_setup(int) override;
@@ -101,6 +107,26 @@ class FixIceBondState : public Fix {
   // values of the bond between local atom i and the atom with tag jtag, or nullptr
   double *find(int i, tagint jtag) const;
 
+  // Hand-over from bonds to contacts (on while a pair ice/contact exists): a
+  // broken bond whose atoms are farther apart than handover_factor r0 and than
+  // the contact distance of their atom types carries no force and never will as
+  // a bond: it is marked REMOVED, and at the next reneighbouring it is deleted
+  // from the bond lists and the 1-2 special lists of both atoms, so that the
+  // pair style's next neighbour list holds the pair as an ordinary contact.
+  int handover;
+  double handover_factor;
+  double **contact_cutsq;    // the pair style's cutsq[itype][jtype]
+  void hand_over(int n, double rsq, int itype, int jtype)
+  {
+    if (statusc[n] != BROKEN) return;
+    const double rh = handover_factor * r0c[n];
+    if (rsq > rh * rh && rsq > contact_cutsq[itype][jtype]) set(n, STATUS, REMOVED);
+  }
+  // crack length (2-D) or area (3-D) of one broken bond of rest length r0: the
+  // dual-cell face it cuts (r0/sqrt(3); r0^2/(2 sqrt(2)) in 3-D)
+  double crack_measure(double r0) const;
+  bigint nremoved;    // bonds removed at the hand-over so far (all ranks)
+
  private:
   int stride;       // 1 + nvalues
   int nslot;        // bond slots per atom
@@ -118,6 +144,7 @@ class FixIceBondState : public Fix {
 
   int attach(int i, int m, tagint jtag);
   void map_bondlist();
+  void remove_handed_over();
 };
 
 }    // namespace LAMMPS_NS

@@ -9,7 +9,9 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_ice_bond_state.h"
+#include "force.h"
 #include "modify.h"
+#include "pair.h"
 #include "output.h"
 #include "thermo.h"
 #include "update.h"
@@ -24,8 +26,38 @@ using namespace LAMMPS_NS;
 
 IceBondBase::IceBondBase(LAMMPS *lmp) :
     Bond(lmp), state(nullptr), tally_energy(0), style_name("ice"), needs_ghost_velocity(false),
-    laststep(-1), lastdt(0.0)
+    laststep(-1), lastdt(0.0), handover_factor(1.5)
 {
+}
+
+/* bond_style ice/... [handover F] */
+
+void IceBondBase::settings(int narg, char **arg)
+{
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "handover") != 0)
+      error->all(FLERR, "Illegal bond_style {} command: unknown keyword '{}' (allowed: handover F)",
+                 style_name, arg[iarg]);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Illegal bond_style {} command: keyword handover needs a value", style_name);
+    const double f = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (!(f >= 1.0) || std::isinf(f))
+      error->all(FLERR,
+                 "Bond_style {}: handover must be a finite multiple of the rest length r0, >= 1, got {}",
+                 style_name, arg[iarg + 1]);
+    handover_factor = f;
+  }
+}
+
+void IceBondBase::write_restart_settings(FILE *fp)
+{
+  fwrite(&handover_factor, sizeof(double), 1, fp);
+}
+
+void IceBondBase::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &handover_factor, sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(&handover_factor, 1, MPI_DOUBLE, 0, world);
 }
 
 FixIceBondState *IceBondBase::find_state(Modify *modify)
@@ -93,6 +125,12 @@ void IceBondBase::init_style()
   if (!state || state->nvalues < NVALUES)
     error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond state",
                style_name, STATE_FIX_ID);
+
+  // with contacts between fragments, broken bonds whose atoms separate are handed over
+  Pair *contact = force->pair ? force->pair_match("ice/contact", 0) : nullptr;
+  state->handover = contact ? 1 : 0;
+  state->handover_factor = handover_factor;
+  state->contact_cutsq = contact ? force->pair->cutsq : nullptr;
 }
 
 /* ----------------------------------------------------------------------

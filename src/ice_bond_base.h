@@ -19,6 +19,9 @@ class IceBondBase : public Bond {
   IceBondBase(class LAMMPS *);
   ~IceBondBase() override;
   void init_style() override;
+  void settings(int, char **) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
   double equilibrium_distance(int) override { return 0.0; }
 
   // ID of the fix that holds the per-bond state of all IceLattice bond styles
@@ -35,6 +38,8 @@ class IceBondBase : public Bond {
   bool needs_ghost_velocity;    // set by the style's init_style() before calling ours
   bigint laststep;              // the step of the last force computation (-1: none yet)
   double lastdt;                // and the time step it advanced the state by
+  double handover_factor;       // bond_style keyword handover: a broken bond's atoms this
+                                // many r0 apart (and beyond contact) go to pair ice/contact
 
   // a force computation for a new step advances the state by dt; a second one
   // for the same step (the setup of a following run, or after read_restart)
