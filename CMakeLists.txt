@@ -99,11 +99,12 @@ if(ICELATTICE_COMM_2021)
   target_compile_definitions(icelattice_styles PUBLIC ICELATTICE_COMM_2021)
 endif()
 target_compile_options(icelattice_styles PRIVATE -Wall -Wextra -Wno-unused-parameter)
-# The force loop of ice/brittle takes square roots of sums of squares only, so
-# sqrt never sets errno there; without the errno guard around each sqrt the
-# loop is a few percent faster (bench/README.md), with bit-identical results.
+# The force loops of ice/brittle and ice/viscoelastic take sqrt, cbrt and pow of
+# non-negative values only, so they never set errno there; without the errno
+# guard around each call the loops are faster (bench/README.md), with
+# bit-identical results.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(src/bond_ice_brittle.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+  set_source_files_properties(src/bond_ice_brittle.cpp src/bond_ice_viscoelastic.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 endif()
 target_link_libraries(icelattice_styles PUBLIC MPI::MPI_CXX)
 

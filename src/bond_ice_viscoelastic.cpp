@@ -53,18 +53,8 @@ BondIceViscoelastic::~BondIceViscoelastic()
 void BondIceViscoelastic::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (neighbor->nbondlist == 0) return;
 
-  double **x = atom->x;
-  double **f = atom->f;
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
-  int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
-  const double *const r0 = state->r0_list();
-  const unsigned char *const status = state->status_list();
-  const double *const sbase = state->base();
-  const int *const soff = state->offset();
-  const bool handover = state->handover;
   // a new step starts from the viscous elongation at the end of the previous
   // one; a second call for the same step (the setup of a following run, or
   // after read_restart) starts again from the same value
@@ -74,59 +64,95 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
   glen.clear();
   glen.emplace_back(1.0, 1.0, 3.0, 0.0);    // type 0: unused
   for (int i = 1; i <= atom->nbondtypes; i++) glen.emplace_back(k[i], B[i], nexp[i], dt);
+  coeffs.resize(atom->nbondtypes + 1);
+  for (int i = 1; i <= atom->nbondtypes; i++) coeffs[i] = {k[i], ft[i], 0.5 / k[i]};
+
+  // one copy of the force loop per combination of the run's options
+  if (evflag) {
+    if (force->newton_bond) eval<1, 1>(newstep, tally);
+    else eval<1, 0>(newstep, tally);
+  } else {
+    if (force->newton_bond) eval<0, 1>(newstep, tally);
+    else eval<0, 0>(newstep, tally);
+  }
+}
+
+template <int EVFLAG, int NEWTON_BOND> void BondIceViscoelastic::eval(bool newstep, bool tally)
+{
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  // flat views of LAMMPS's contiguous per-atom and bond-list arrays (x[i][d] == xx[3*i+d])
+  const double *__restrict const xx = atom->x[0];
+  double *__restrict const ff = atom->f[0];
+  const int *__restrict const bondlist = neighbor->bondlist[0];
+  const double *__restrict const r0 = state->r0_list();
+  const unsigned char *const status = state->status_list();    // set() writes it
+  // the bond's viscous elongation now and at the start of the step, and the
+  // dashpot's rate^(1/n): hot[3n], hot[3n+1], hot[3n+2] (contiguous per bond)
+  static_assert(State::NHOT == 3 && State::DELTA_V_OLD == State::DELTA_V + 1 &&
+                    State::RATE_W == State::DELTA_V + 2,
+                "the layout of the per-bond viscous values");
+  double *__restrict const hot = state->hot_list();
+  const IceLattice::MaxwellGlen *__restrict const glen_t = glen.data();
+  const TypeCoeff *__restrict const coeff = coeffs.data();
+  const bool handover = state->handover;
+  const int *const atype = atom->type;
 
   for (int n = 0; n < nbondlist; n++) {
-    const int i1 = bondlist[n][0];
-    const int i2 = bondlist[n][1];
-    const int type = bondlist[n][2];
+    const int i1 = bondlist[3 * n];
+    const int i2 = bondlist[3 * n + 1];
+    const int type = bondlist[3 * n + 2];
     if (type <= 0) continue;    // bond turned off by another command
+    const TypeCoeff &c = coeff[type];
 
-    const double delx = x[i1][0] - x[i2][0];
-    const double dely = x[i1][1] - x[i2][1];
-    const double delz = x[i1][2] - x[i2][2];
+    const double *const x1 = xx + 3 * i1;
+    const double *const x2 = xx + 3 * i2;
+    const double delx = x1[0] - x2[0];
+    const double dely = x1[1] - x2[1];
+    const double delz = x1[2] - x2[2];
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
-    const double delta = r - r0[n];
+    const double delta = r - r0[n];    // elongation: spring plus dashpot
+    double *const h = hot + 3 * n;    // [0] delta_v, [1] delta_v at the step's start, [2] rate
 
-    bool intact = status[n] == State::INTACT;
-    double fs = 0.0;    // tension positive
-    double ebond = 0.0;
-    if (intact) {
-      const double *s = sbase + soff[n];
-      if (newstep) state->set(n, State::DELTA_V_OLD, s[State::DELTA_V]);
-      const auto step = glen[type].step(delta, s[State::DELTA_V_OLD], s[State::RATE_W]);
+    double fs;    // tension positive
+    if (status[n] == State::INTACT) {
+      // spring = dashpot at the end of the step: the implicit Maxwell-Glen step
+      const double dv_old = newstep ? h[0] : h[1];
+      const auto step = glen_t[type].step(delta, dv_old, h[2]);
       fs = step.force;
-      state->set(n, State::DELTA_V, step.dv);
-      state->set(n, State::RATE_W, step.w);
+      h[0] = step.dv;
+      h[1] = dv_old;
+      h[2] = step.w;
       // the dashpot's work in this step: its force times its elongation
-      if (tally) state->add_energy(n, State::E_DAMP, fs * (step.dv - s[State::DELTA_V_OLD]));
-      if (fs > ft[type]) {    // breaks at the end of the step: its spring lets go
+      if (tally) state->add_energy(n, State::E_DAMP, fs * (step.dv - dv_old));
+      if (fs > c.ft) {    // breaks at the end of the step: its spring lets go
         state->set(n, State::STATUS, State::BROKEN);
-        intact = false;
-        if (tally_energy) state->add_energy(n, State::E_BREAK, 0.5 * fs * fs / k[type]);
+        if (tally_energy) state->add_energy(n, State::E_BREAK, fs * fs * c.half_kinv);
+        fs = 0.0;    // broken, in tension
       }
-    }
-    if (!intact) {
-      // the spring alone, on its own elongation (delta_v frozen), compression only
-      const double e = delta - sbase[soff[n] + State::DELTA_V];
-      fs = (e < 0.0) ? k[type] * e : 0.0;
+    } else {
+      // broken: the spring alone, on its own elongation (delta_v frozen), compression only
+      const double e = delta - h[0];
+      fs = (e < 0.0) ? c.k * e : 0.0;
       // separated beyond reach: over to the contacts (pair ice/contact), for good
-      if (handover && e >= 0.0) state->hand_over(n, r * r, atom->type[i1], atom->type[i2]);
+      if (handover && e >= 0.0) state->hand_over(n, r * r, atype[i1], atype[i2]);
     }
 
     const double fbond = (r > 0.0) ? -fs / r : 0.0;
-    // energy stored in the spring, fs^2/(2k), only when it is tallied
-    if (evflag) ebond = 0.5 * fs * fs / k[type];
-    if (newton_bond || i1 < nlocal) {
-      f[i1][0] += delx * fbond;
-      f[i1][1] += dely * fbond;
-      f[i1][2] += delz * fbond;
+    if (NEWTON_BOND || i1 < nlocal) {
+      double *const f1 = ff + 3 * i1;
+      f1[0] += delx * fbond;
+      f1[1] += dely * fbond;
+      f1[2] += delz * fbond;
     }
-    if (newton_bond || i2 < nlocal) {
-      f[i2][0] -= delx * fbond;
-      f[i2][1] -= dely * fbond;
-      f[i2][2] -= delz * fbond;
+    if (NEWTON_BOND || i2 < nlocal) {
+      double *const f2 = ff + 3 * i2;
+      f2[0] -= delx * fbond;
+      f2[1] -= dely * fbond;
+      f2[2] -= delz * fbond;
     }
-    if (evflag) ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+    // energy stored in the spring, fs^2/(2k)
+    if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, fs * fs * c.half_kinv, fbond, delx, dely, delz);
   }
 }
 
@@ -134,6 +160,7 @@ void BondIceViscoelastic::init_style()
 {
   IceBondBase::init_style();
   state->check_blowup = 0;    // creep may take an element far beyond its rest length
+  state->cache_viscous = 1;   // delta_v and its rate per bond-list entry, contiguous
 }
 
 void BondIceViscoelastic::allocate()

@@ -36,8 +36,13 @@ class BondIceViscoelastic : public IceBondBase {
  protected:
   double *k, *B, *nexp, *ft;    // spring (N/m), dashpot B, Glen exponent n, strength (N)
   std::vector<IceLattice::MaxwellGlen> glen;    // per type, for this step's dt
+  struct TypeCoeff {
+    double k, ft, half_kinv;
+  };
+  std::vector<TypeCoeff> coeffs;    // per type, side by side, for compute()
 
   void allocate();
+  template <int EVFLAG, int NEWTON_BOND> void eval(bool newstep, bool tally);
 };
 
 }    // namespace LAMMPS_NS

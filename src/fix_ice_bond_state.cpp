@@ -27,7 +27,7 @@ using namespace FixConst;
 
 FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), check_blowup(0), handover(0), handover_factor(1.5), contact_cutsq(nullptr),
-    nremoved(0), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr)
+    nremoved(0), cache_viscous(0), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr), hotc(nullptr), maxhot(0), hot_dirty(false)
 {
   if (narg != 4) error->all(FLERR, "Illegal fix ice/bond/state command: expected 1 argument (nvalues)");
   nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -60,6 +60,7 @@ FixIceBondState::~FixIceBondState()
   memory->destroy(r0c);
   memory->destroy(statusc);
   memory->destroy(split);
+  memory->destroy(hotc);
 }
 
 int FixIceBondState::setmask()
@@ -69,17 +70,45 @@ int FixIceBondState::setmask()
 
 void FixIceBondState::setup_pre_exchange()
 {
+  sync();
   remove_handed_over();
 }
 
 void FixIceBondState::pre_exchange()
 {
+  sync();
   remove_handed_over();
 }
 
 void FixIceBondState::min_pre_exchange()
 {
+  sync();
   remove_handed_over();
+}
+
+void FixIceBondState::post_run()
+{
+  sync();
+}
+
+/* ----------------------------------------------------------------------
+   the contiguous per-bond values back to the atoms' blocks
+------------------------------------------------------------------------- */
+
+void FixIceBondState::sync()
+{
+  if (!hot_dirty) return;
+  hot_dirty = false;
+  if (!hotc) return;
+  const int nbondlist = MIN(neighbor->nbondlist, maxhot);
+  double *const sv = state[0];
+  for (int n = 0; n < nbondlist; n++) {
+    const double *h = hotc + NHOT * n;
+    if (off1[n] >= 0)
+      for (int k = 0; k < NHOT; k++) sv[off1[n] + DELTA_V + k] = h[k];
+    if (off2[n] >= 0)
+      for (int k = 0; k < NHOT; k++) sv[off2[n] + DELTA_V + k] = h[k];
+  }
 }
 
 double FixIceBondState::crack_measure(double r0) const
@@ -238,6 +267,9 @@ int FixIceBondState::attach(int i, int m, tagint jtag)
 
 void FixIceBondState::map_bondlist()
 {
+  // the previous map's values are current in the blocks already (pre_exchange);
+  // after a build without one (setup_minimal) they are written back now
+  sync();
   const int nbondlist = neighbor->nbondlist;
   int **bondlist = neighbor->bondlist;
   if (nbondlist > maxlist) {
@@ -276,6 +308,11 @@ void FixIceBondState::map_bondlist()
                    (v && v[STATUS] >= BROKEN) ? "broken" : "intact", tag[i], bond_atom[i][m]);
     }
 
+  if (cache_viscous && nbondlist > maxhot) {
+    maxhot = nbondlist;
+    memory->destroy(hotc);
+    memory->create(hotc, (bigint) NHOT * maxhot, "ice/bond/state:hot");
+  }
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0];
     const int i2 = bondlist[n][1];
@@ -308,6 +345,8 @@ void FixIceBondState::map_bondlist()
     }
     r0c[n] = state[0][off1[n] + R0];
     statusc[n] = (unsigned char) state[0][off1[n] + STATUS];
+    if (cache_viscous)
+      for (int k = 0; k < NHOT; k++) hotc[NHOT * n + k] = state[0][off1[n] + DELTA_V + k];
 
     // a run that goes unstable: stop with the likely cause, not with NaN or lost atoms
     if (check_blowup && statusc[n] == INTACT) {
@@ -327,8 +366,9 @@ void FixIceBondState::map_bondlist()
   }
 }
 
-double *FixIceBondState::find(int i, tagint jtag) const
+double *FixIceBondState::find(int i, tagint jtag)
 {
+  sync();
   if (i < 0 || i >= atom->nlocal) return nullptr;
   for (int m = 0; m < nslot; m++)
     if (state[i][m * stride] == (double) jtag) return state[i] + m * stride + 1;
@@ -337,7 +377,8 @@ double *FixIceBondState::find(int i, tagint jtag) const
 
 double FixIceBondState::memory_usage()
 {
-  return (double) atom->nmax * width * sizeof(double) + maxlist * (2.0 * sizeof(int) + sizeof(double) + 2.0);
+  return (double) atom->nmax * width * sizeof(double) + maxlist * (2.0 * sizeof(int) + sizeof(double) + 2.0) +
+         (double) maxhot * NHOT * sizeof(double);
 }
 
 void FixIceBondState::grow_arrays(int nmax)
@@ -357,11 +398,13 @@ void FixIceBondState::set_arrays(int i)
 
 void FixIceBondState::copy_arrays(int i, int j, int /*delflag*/)
 {
+  sync();
   memcpy(state[j], state[i], width * sizeof(double));
 }
 
 int FixIceBondState::pack_exchange(int i, double *buf)
 {
+  sync();
   for (int k = 0; k < width; k++) buf[k] = state[i][k];
   return width;
 }
@@ -374,6 +417,7 @@ int FixIceBondState::unpack_exchange(int nlocal, double *buf)
 
 int FixIceBondState::pack_restart(int i, double *buf)
 {
+  sync();
   // [0] length of this record, [1] stride, [2] slots, then the row
   buf[0] = width + 3;
   buf[1] = stride;

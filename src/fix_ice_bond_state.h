@@ -35,7 +35,7 @@ class FixIceBondState : public Fix {
  public:
   // value indices shared by the IceLattice bond styles
   // (DELTA_V: viscous elongation at the end of the last step computed,
-  //  DELTA_V_OLD: at its start, RATE_W: the dashpot's |rate|^(1/n) in it, the
+  //  DELTA_V_OLD: at its start, RATE_W: the dashpot's rate^(1/n) in it, signed, the
   //  warm start of the next step's solve; ice/viscoelastic)
   enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3, RATE_W = 4 };
   // per-atom accumulators after the slots: energy (J) dissipated by dashpots
@@ -58,6 +58,7 @@ class FixIceBondState : public Fix {
   void post_neighbor() override;
   void min_setup(int) override;
   void min_post_neighbor() override;
+  void post_run() override;
 
   double memory_usage() override;
   void grow_arrays(int) override;
@@ -85,6 +86,7 @@ class FixIceBondState : public Fix {
   const unsigned char *status_list() const { return statusc; }
   double *base() const { return state ? state[0] : nullptr; }
   const int *offset() const { return off1; }
+  const int *offset2() const { return off2; }    // second local copy (newton_bond off), or -1
   // set value k of bond-list entry n in every local copy (and in the lists)
   void set(int n, int k, double value)
   {
@@ -92,7 +94,22 @@ class FixIceBondState : public Fix {
     if (off2[n] >= 0) state[0][off2[n] + k] = value;
     if (k == R0) r0c[n] = value;
     if (k == STATUS) statusc[n] = (unsigned char) value;
+    if (k >= DELTA_V && k <= RATE_W && hotc) hotc[NHOT * n + k - DELTA_V] = value;
   }
+
+  // ice/viscoelastic's values DELTA_V, DELTA_V_OLD, RATE_W of bond-list entry n,
+  // at hot_list()[NHOT * n + k - DELTA_V]: with cache_viscous set (by that style),
+  // they live in this contiguous list between neighbour-list builds, and go back
+  // to the atoms' blocks (sync()) before atoms migrate or are sorted, before a
+  // restart is written, when find() is asked, and after each run
+  static constexpr int NHOT = 3;
+  int cache_viscous;
+  double *hot_list()
+  {
+    hot_dirty = true;
+    return hotc;
+  }
+  void sync();
   // add dissipated energy of bond-list entry n to its local atoms (half each with
   // newton_bond off, so that the two ranks that compute a bond count it once)
   void add_energy(int n, int which, double e)
@@ -105,7 +122,7 @@ class FixIceBondState : public Fix {
     }
   }
   // values of the bond between local atom i and the atom with tag jtag, or nullptr
-  double *find(int i, tagint jtag) const;
+  double *find(int i, tagint jtag);
 
   // Hand-over from bonds to contacts (on while a pair ice/contact exists): a
   // broken bond whose atoms are farther apart than handover_factor r0 and than
@@ -141,6 +158,9 @@ class FixIceBondState : public Fix {
   double *r0c;            // per bond-list entry: rest length
   unsigned char *statusc;    // per bond-list entry: status
   unsigned char *split;      // per bond-list entry: newton_bond off and second atom a ghost
+  double *hotc;              // per bond-list entry: NHOT values (cache_viscous)
+  int maxhot;
+  bool hot_dirty;            // hotc holds values the blocks do not have yet
 
   int attach(int i, int m, tagint jtag);
   void map_bondlist();

@@ -154,13 +154,14 @@ void IceBondBase::report_time_step()
   double worst = 0.0;
   MPI_Allreduce(&local, &worst, 1, MPI_DOUBLE, MPI_MAX, world);
   if (worst <= 0.0) return;
-  const double dtcrit = 2.0 / sqrt(2.0 * worst);
+  // acceleration = force / mass x ftm2v (1 in units si)
+  const double dtcrit = 2.0 / sqrt(2.0 * worst * force->ftm2v);
   const double ratio = update->dt / dtcrit;
   if (comm->me == 0) {
-    utils::logmesg(lmp, "Bond style {}: critical time step (safe bound 2/sqrt(2 max(sum k)/m)) = {:.4g} s; "
-                        "timestep {:.4g} s = {:.3f} of it\n", style_name, dtcrit, update->dt, ratio);
+    utils::logmesg(lmp, "Bond style {}: critical time step (safe bound 2/sqrt(2 max(sum k)/m)) = {:.4g}; "
+                        "timestep {:.4g} = {:.3f} of it (time units of the run)\n", style_name, dtcrit, update->dt, ratio);
     if (ratio > 1.0)
-      error->warning(FLERR, "Bond style {}: timestep {:.4g} s exceeds the critical time step bound {:.4g} s "
+      error->warning(FLERR, "Bond style {}: timestep {:.4g} exceeds the critical time step bound {:.4g} "
                             "of the stiffest node: the run may blow up (reduce the timestep, or raise the masses)",
                      style_name, update->dt, dtcrit);
   }

@@ -20,10 +20,12 @@
    The force is returned from the dashpot side, F = sgn(e) B w, which keeps
    full relative precision also when the dashpot is weak (u close to |e|).
    Warm start (n = 3): given the rate w of the bond's previous step, Newton's
-   method w <- (2 w^3 + q)/(3 w^2 + p) (a ratio of positive terms: no
-   cancellation) usually converges in one iteration; it is accepted when its
-   residual shows that the next change would be below 1e-10 w; otherwise
-   (at most 6 iterations) the closed form above is used.
+   method w <- (2 w^3 + q)/(3 w^2 + p), on the signed rate and q = e/dt (the
+   cubic is odd, so no branch on the sign; while w and q agree in sign, a
+   ratio of terms of one sign: no cancellation), usually converges in one
+   iteration; it is accepted when its residual shows that the next change
+   would be below 1e-10 |w|; otherwise (at most 6 iterations, e.g. after the
+   rate reversed) the closed form above is used.
 ------------------------------------------------------------------------- */
 
 #ifndef ICE_GLEN_SOLVER_H
@@ -36,7 +38,7 @@ namespace IceLattice {
 struct MaxwellStep {
   double dv;       // viscous elongation at the end of the step
   double force;    // force of the element at the end of the step (tension > 0)
-  double w;        // the dashpot's |rate|^(1/n) in the step (a warm start for the next)
+  double w;        // the dashpot's rate^(1/n) in the step, signed (a warm start for the next)
 };
 
 // One element's constants for a time step dt; step() advances one element.
@@ -57,32 +59,39 @@ struct MaxwellGlen {
   {
     const double e = delta - dv_old;
     if (e == 0.0 || dt <= 0.0) return {dv_old, k * e, 0.0};
-    const double ae = std::fabs(e);
-    const double s = (e > 0.0) ? 1.0 : -1.0;
-    double w = -1.0;    // dashpot rate^(1/n) at the end of the step
     if (n == 3.0) {
-      const double q = ae * dtinv;
-      if (wguess > 0.0) {
+      // signed: w^3 + p w - q = 0 is odd in (w, q), so w has the sign of q = e/dt
+      const double q = e * dtinv;
+      double w = wguess;
+      bool done = false;
+      if (w != 0.0) {
         // Newton from the previous step's rate; accept an iterate once its
-        // residual shows that the next change would be below 1e-10 w:
-        // |g(w)| <= 1e-10 w g'(w) (no extra division)
-        double wk = wguess;
+        // residual shows that the next change would be below 1e-10 |w|:
+        // |g(w)| <= 1e-10 |w| g'(w) (no extra division)
         for (int iter = 0; iter < 6; iter++) {
-          const double w2 = wk * wk;
-          wk = (2.0 * w2 * wk + q) / (3.0 * w2 + p);
-          const double wk2 = wk * wk;
-          if (std::fabs((wk2 + p) * wk - q) <= 1e-10 * wk * (3.0 * wk2 + p)) {
-            w = wk;
+          const double w2 = w * w;
+          w = (2.0 * w2 * w + q) / (3.0 * w2 + p);
+          const double wn2 = w * w;
+          if (std::fabs((wn2 + p) * w - q) <= 1e-10 * std::fabs(w) * (3.0 * wn2 + p)) {
+            done = true;
             break;
           }
         }
       }
-      if (w < 0.0) {    // closed form
-        const double A = std::cbrt(0.5 * q + std::sqrt(0.25 * q * q + p * p * p / 27.0));
+      if (!done) {    // closed form, on |q|
+        const double aq = std::fabs(q);
+        const double A = std::cbrt(0.5 * aq + std::sqrt(0.25 * aq * aq + p * p * p / 27.0));
         const double C = p / (3.0 * A);
-        w = q / (A * A + A * C + C * C);
+        w = std::copysign(aq / (A * A + A * C + C * C), q);
       }
-    } else if (n == 1.0) {
+      // the viscous increment dt w^3 has the sign of e and stays below |e|
+      const double y = dt * w * w * w;
+      return {dv_old + ((std::fabs(y) < std::fabs(e)) ? y : e), B * w, w};
+    }
+    const double ae = std::fabs(e);
+    const double s = (e > 0.0) ? 1.0 : -1.0;
+    double w;    // |dashpot rate|^(1/n) at the end of the step
+    if (n == 1.0) {
       w = k * ae / (k * dt + B);    // linear dashpot: exact
     } else {
       // bracket: g(0) = -k|e| < 0; g(w) >= 0 at w = min((|e|/dt)^(1/n), k|e|/B)
@@ -106,8 +115,8 @@ struct MaxwellGlen {
         w = next;
       }
     }
-    const double u = (n == 3.0) ? dt * w * w * w : dt * std::pow(w, n);
-    return {dv_old + s * ((u < ae) ? u : ae), s * B * w, w};
+    const double u = dt * std::pow(w, n);
+    return {dv_old + s * ((u < ae) ? u : ae), s * B * w, s * w};
   }
 };
 

@@ -21,6 +21,9 @@ foreach(t ${ICE_TESTS})
 endforeach()
 set_tests_properties(mpi PROPERTIES PROCESSORS 2)
 
+# LAMMPS's own bond-style unit test on ice/brittle and ice/viscoelastic (tests/harness/)
+add_subdirectory(harness)
+
 if(ICELATTICE_TEST_LMP)
   return()    # the compile check and the solver test belong to the default build
 endif()

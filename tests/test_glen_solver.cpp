@@ -65,9 +65,10 @@ TEST(GlenSolver, MatchesReferenceOverTheWholeRange)
               // the viscous part moves toward delta, never past it
               ASSERT_GE(sgn * (st.dv - dv_old), 0.0);
               ASSERT_LE(sgn * (st.dv - dv_old), e * (1 + 1e-15));
-              // warm starts (n = 3): near, far above and far below the root
+              // warm starts (n = 3): near, far above and far below the root, and of the
+              // wrong sign (the rate reversed since the last step)
               if (n == 3.0)
-                for (double g : {1.0 + 1e-6, 1.3, 0.7, 1e3, 1e-3, 1e12}) {
+                for (double g : {1.0 + 1e-6, 1.3, 0.7, 1e3, 1e-3, 1e12, -1.0, -1e-3, -1e3}) {
                   const auto sw = maxwell_glen_step(k, B, n, dt, delta, dv_old, st.w * g);
                   const double relw = std::fabs((double) ((sw.force - fref) / fref));
                   worst_warm = std::max(worst_warm, relw);
