@@ -87,6 +87,7 @@ set(ICELATTICE_STYLE_SOURCES
   src/compute_ice_cracks_atom.cpp
   src/compute_ice_energy.cpp
   src/fix_ice_bond_state.cpp
+  src/fix_ice_buoyancy.cpp
   src/fix_ice_drive.cpp
   src/fix_ice_indenter.cpp
   src/ice_bond_base.cpp

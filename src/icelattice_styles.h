@@ -15,6 +15,7 @@
 #include "compute_ice_cracks_atom.h"
 #include "compute_ice_energy.h"
 #include "fix_ice_bond_state.h"
+#include "fix_ice_buoyancy.h"
 #include "fix_ice_drive.h"
 #include "fix_ice_indenter.h"
 
@@ -28,6 +29,7 @@
   ICE_FIX("ice/bond/state", LAMMPS_NS::FixIceBondState, "per-bond state of ice bonds")     \
   ICE_FIX("ice/indenter", LAMMPS_NS::FixIceIndenter, "rigid segment pushing ice nodes")     \
   ICE_FIX("ice/drive", LAMMPS_NS::FixIceDrive, "driven boundary with reaction force")      \
+  ICE_FIX("ice/buoyancy", LAMMPS_NS::FixIceBuoyancy, "buoyancy and drag below a water line") \
   ICE_COMPUTE("ice/cracks", LAMMPS_NS::ComputeIceCracks, "broken bonds and crack length")      \
   ICE_COMPUTE("ice/cracks/atom", LAMMPS_NS::ComputeIceCracksAtom, "broken bonds per atom")    \
   ICE_COMPUTE("ice/energy", LAMMPS_NS::ComputeIceEnergy, "energy dissipated by ice bonds")
