@@ -33,7 +33,8 @@ def finish():
 
 
 def workdir(name):
-    d = os.path.join(tempfile.gettempdir(), "icelattice-tests", name)
+    # one folder per test process: concurrent runs (two builds, two LAMMPS versions) never share files
+    d = os.path.join(tempfile.gettempdir(), "icelattice-tests", f"{name}-{os.getpid()}")
     os.makedirs(d, exist_ok=True)
     return d
 
