@@ -111,6 +111,7 @@ template <int EVFLAG, int NEWTON_BOND> void BondIceViscoelastic::eval(bool newst
     const double dely = x1[1] - x2[1];
     const double delz = x1[2] - x2[2];
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
+    const double rinv = (r > 0.0) ? 1.0 / r : 0.0;    // coincident nodes: no direction, no force
     const double delta = r - r0[n];    // elongation: spring plus dashpot
     double *const h = hot + 3 * n;    // [0] delta_v, [1] delta_v at the step's start, [2] rate
 
@@ -138,7 +139,7 @@ template <int EVFLAG, int NEWTON_BOND> void BondIceViscoelastic::eval(bool newst
       if (handover && e >= 0.0) state->hand_over(n, r * r, atype[i1], atype[i2]);
     }
 
-    const double fbond = (r > 0.0) ? -fs / r : 0.0;
+    const double fbond = -fs * rinv;
     if (NEWTON_BOND || i1 < nlocal) {
       double *const f1 = ff + 3 * i1;
       f1[0] += delx * fbond;
