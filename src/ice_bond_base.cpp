@@ -105,11 +105,14 @@ void IceBondBase::init_style()
                "add 'comm_modify vel yes' to the input",
                style_name);
 
-  // A broken bond stays in the bond lists (it carries compression if its atoms meet
-  // again), also when its atoms drift apart beyond the ghost-atom cutoff: such a
-  // bond carries no force, so LAMMPS may drop it from the bond list of a step
-  // instead of stopping with "Bond atoms missing".
-  if (output->thermo && output->thermo->lostbond == Thermo::ERROR) {
+  // Without contacts, a broken bond stays in the bond lists (it carries compression
+  // if its atoms meet again), also when its atoms drift apart beyond the ghost-atom
+  // cutoff: such a bond carries no force, so LAMMPS may drop it from the bond list
+  // of a step instead of stopping with "Bond atoms missing". With pair ice/contact,
+  // such bonds are removed at the hand-over before they get that far, so a missing
+  // bond atom stays an error.
+  Pair *contact = force->pair ? force->pair_match("ice/contact", 0) : nullptr;
+  if (!contact && output->thermo && output->thermo->lostbond == Thermo::ERROR) {
     output->thermo->lostbond = Thermo::IGNORE;
     if (comm->me == 0)
       utils::logmesg(lmp, "Bond style {}: thermo_modify lost/bond set to ignore: broken bonds "
@@ -127,7 +130,6 @@ void IceBondBase::init_style()
                style_name, STATE_FIX_ID);
 
   // with contacts between fragments, broken bonds whose atoms separate are handed over
-  Pair *contact = force->pair ? force->pair_match("ice/contact", 0) : nullptr;
   state->handover = contact ? 1 : 0;
   state->handover_factor = handover_factor;
   state->contact_cutsq = contact ? force->pair->cutsq : nullptr;
