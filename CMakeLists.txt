@@ -92,6 +92,7 @@ set(ICELATTICE_STYLE_SOURCES
   src/fix_ice_indenter.cpp
   src/ice_bond_base.cpp
   src/icelattice_register.cpp
+  src/pair_ice_contact.cpp
 )
 add_library(icelattice_styles OBJECT ${ICELATTICE_STYLE_SOURCES})
 target_include_directories(icelattice_styles PUBLIC src "${LAMMPS_SOURCE_DIR}" "${LAMMPS_SOURCE_DIR}/PLUGIN")

@@ -11,6 +11,10 @@
 #define ICE_COMPAT_H
 
 #include "comm.h"
+#include "neighbor.h"
+#ifdef ICELATTICE_COMM_2021
+#include "neigh_request.h"
+#endif
 
 namespace IceLattice {
 
@@ -20,6 +24,20 @@ template <class C> inline void reverse_comm(LAMMPS_NS::Comm *comm, C *client)
   comm->reverse_comm_compute(client);
 #else
   comm->reverse_comm(client);
+#endif
+}
+
+// a half neighbour list of a pair style (instance: its instance_me), with
+// neighbour history (FixNeighHistory)
+template <class P>
+inline void request_history_list(LAMMPS_NS::Neighbor *neighbor, P *pair, int instance)
+{
+#ifdef ICELATTICE_COMM_2021
+  const int irequest = neighbor->request(pair, instance);
+  neighbor->requests[irequest]->history = 1;
+#else
+  (void) instance;
+  neighbor->add_request(pair, LAMMPS_NS::NeighConst::REQ_HISTORY);
 #endif
 }
 

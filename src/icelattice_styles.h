@@ -18,6 +18,7 @@
 #include "fix_ice_buoyancy.h"
 #include "fix_ice_drive.h"
 #include "fix_ice_indenter.h"
+#include "pair_ice_contact.h"
 
 #include "pair.h"
 
@@ -26,6 +27,7 @@
   ICE_BOND("ice/brittle", LAMMPS_NS::BondIceBrittle, "brittle spring-dashpot ice element") \
   ICE_BOND("ice/viscoelastic", LAMMPS_NS::BondIceViscoelastic,                              \
            "spring in series with a Glen's-law dashpot")                                     \
+  ICE_PAIR("ice/contact", LAMMPS_NS::PairIceContact, "contacts of unbonded nodes: spring, dashpot, friction") \
   ICE_FIX("ice/bond/state", LAMMPS_NS::FixIceBondState, "per-bond state of ice bonds")     \
   ICE_FIX("ice/indenter", LAMMPS_NS::FixIceIndenter, "rigid segment pushing ice nodes")     \
   ICE_FIX("ice/drive", LAMMPS_NS::FixIceDrive, "driven boundary with reaction force")      \
