@@ -260,6 +260,40 @@ void FixIceBuoyancy::setup(int /*vflag*/)
                        id, gset, gm, gravity_id);
     }
   }
+
+  // a water line outside the box (the current one: a shrink-wrapped box has just been
+  // reset to the atoms) that leaves every node of the group fully submerged or dry is
+  // most likely a mistake (e.g. the level given in the wrong units or axis)
+  const double lo = domain->boxlo[vert], hi = domain->boxhi[vert];
+  if (level > hi || level < lo) {
+    double **x = atom->x;
+    double *rmass = atom->rmass;
+    double *mass = atom->mass;
+    int *type = atom->type;
+    int *mask = atom->mask;
+    int mine[3] = {0, 0, 0}, all[3] = {0, 0, 0};    // partly submerged, fully submerged, dry
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const double V = (volume > 0.0) ? volume : (rmass ? rmass[i] : mass[type[i]]) / rho_ice;
+      double R = radius;
+      if (R < 0.0) R = (dim == 2) ? sqrt(V / (PI * thickness)) : cbrt(0.75 * V / PI);
+      const double depth = level - x[i][vert];
+      if (depth >= R)
+        mine[1]++;
+      else if (depth <= -R)
+        mine[2]++;
+      else
+        mine[0]++;
+    }
+    MPI_Allreduce(mine, all, 3, MPI_INT, MPI_SUM, world);
+    if (all[0] == 0 && (all[1] > 0 || all[2] > 0) && comm->me == 0)
+      error->warning(FLERR,
+                     "Fix ice/buoyancy {}: the water line level {} = {} is {} the box ({} from {} to "
+                     "{}): every node of group {} is {}",
+                     id, "xyz"[vert], level, level > hi ? "above the top of" : "below the bottom of",
+                     "xyz"[vert], lo, hi, group->names[igroup],
+                     level > hi ? "fully submerged" : "dry (no buoyancy, no drag)");
+  }
   apply(false);
 }
 

@@ -22,7 +22,9 @@ its draft D = level - (y_bottom_row - dr/2). Archimedes: D/T = rho_ice/rho_w.
    CQ v^2 + CL v = F (both), and F/(CL f) for a half-submerged node (drag scales with f);
 4. 1 vs 2 MPI ranks: the floating sheet with drag gives the same output;
 5. run in pieces and write_restart/read_restart: the same trajectory and dissipated energy;
-6. bad input: clear errors that name the fix and the argument.
+6. bad input: clear errors that name the fix and the argument; no fix gravity; a water line
+   outside the box that leaves every node fully submerged or dry warns (naming the fix, the
+   level and the box bounds), one through the nodes does not.
 """
 import math
 import os
@@ -391,6 +393,20 @@ for label, deck, words in bad:
 warn = [
     ("g keyword that disagrees with fix gravity", BAD + GRAV + OK + " g 9.7\nrun 0\n", ["ice/buoyancy", "g = 9.7 differs", "9.81"]),
     ("g keyword without fix gravity (allowed)", BAD + "fix down all addforce 0 -981 0\n" + OK + " g 9.81\nrun 0\n", None),
+    # a water line outside the box that leaves every node fully submerged or dry (shrink-wrapped:
+    # the box of the setup, i.e. around the atoms; fixed: the box given)
+    ("water line above the (shrink-wrapped) box", BAD + GRAV + OK.replace("level 0", "level 50") + "\nrun 0\n",
+     ["Fix ice/buoyancy b:", "level y = 50", "above the top of the box", "y from", "fully submerged"]),
+    ("water line below the (fixed) box", BAD.replace("boundary s s p", "boundary f f p") + GRAV
+     + OK.replace("level 0", "level -6") + "\nrun 0\n",
+     ["Fix ice/buoyancy b:", "level y = -6", "below the bottom of the box", "y from -5 to 5", "dry"]),
+    ("water line above the (fixed) box", BAD.replace("boundary s s p", "boundary f f p") + GRAV
+     + OK.replace("level 0", "level 5.5") + "\nrun 0\n",
+     ["Fix ice/buoyancy b:", "level y = 5.5", "above the top of the box", "y from -5 to 5", "fully submerged"]),
+    # the line above the shrink-wrapped box (which ends at the node's centre) but through the
+    # node (radius 0.19 m): the node floats partly submerged, no warning
+    ("water line just above the shrink-wrapped box, through the node", BAD + GRAV + OK.replace("level 0", "level 0.1")
+     + "\nrun 0\n", None),
 ]
 for label, deck, words in warn:
     rc, out = run(deck, wd, expect_ok=False, timeout=60)

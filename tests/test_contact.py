@@ -14,7 +14,8 @@
 - restart: write_restart / read_restart (or a restart file written during the run) in the
   middle of contacts continues exactly as the continuous run: the tangential springs and
   the dashpot's last normal velocity are carried by the neighbour history;
-- bad input stops with an error naming the command and the argument.
+- bad input stops with an error naming the command and the argument (also a pair_coeff
+  without the contact distance d, i.e. without a radius, and no pair_coeff at all).
 """
 import math
 import os
@@ -350,6 +351,23 @@ for label, deck, msg in others:
         deck = deck.replace(f"pair_coeff 1 1 {GOOD}", f"pair_coeff 1 1 {GOOD}\npair_coeff 2 2 {GOOD}")
     rc, out = run(deck, wd, expect_ok=False)
     check(rc != 0 and msg in out, f"{label} stops: {msg}")
+# contacts without a radius: the contact distance d (the sum of the two radii) is the last
+# value of pair_coeff, there is no default (the atom style has no radius: atomic or bond)
+for label, deck, msg in [
+    ("pair_coeff * * without d (the contact distance = the sum of the radii)",
+     two_disks(GOOD, steps=10).replace(f"pair_coeff 1 1 {GOOD}", "pair_coeff * * 1.0e6 100.0 0.3 3.0e5"),
+     "pair style ice/contact expects 'pair_coeff I J kn C mu kt d', got 6 argument(s)"),
+    ("atom_style atomic, pair_coeff without d",
+     two_disks(GOOD, steps=10).replace("atom_style bond", "atom_style atomic").replace("special_bonds lj 0.0 1.0 1.0", "")
+     .replace(f"pair_coeff 1 1 {GOOD}", "pair_coeff 1 1 1.0e6 100.0 0.3 3.0e5"),
+     "pair style ice/contact expects 'pair_coeff I J kn C mu kt d', got 6 argument(s)"),
+    ("no pair_coeff at all (no contact distance)",
+     two_disks(GOOD, steps=10).replace(f"pair_coeff 1 1 {GOOD}", ""), "All pair coeffs are not set"),
+]:
+    rc, out = run(deck, wd, expect_ok=False)
+    err = [x for x in out.splitlines() if x.startswith("ERROR")]
+    crashed = rc < 0 or "Segmentation" in out
+    check(rc != 0 and not crashed and err and msg in err[0], f"{label} stops: {err[0] if err else '(no ERROR line)'}")
 # atom_style atomic (no bonds): no special_bonds needed
 rc, out = run(two_disks(GOOD, steps=10).replace("atom_style bond", "atom_style atomic").replace("special_bonds lj 0.0 1.0 1.0", ""),
               wd, expect_ok=False)
