@@ -26,8 +26,8 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), check_blowup(0), handover(0), handover_factor(1.5), contact_cutsq(nullptr),
-    nremoved(0), cache_viscous(0), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr), hotc(nullptr), maxhot(0), hot_dirty(false)
+    Fix(lmp, narg, arg), check_blowup(0), cache_viscous(0), handover(0), handover_factor(1.5), contact_cutsq(nullptr),
+    nremoved(0), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr), hotc(nullptr), maxhot(0), hot_dirty(false)
 {
   if (narg != 4) error->all(FLERR, "Illegal fix ice/bond/state command: expected 1 argument (nvalues)");
   nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -135,24 +135,18 @@ void FixIceBondState::remove_handed_over()
   tagint **bond_atom = atom->bond_atom;
   int **bond_type = atom->bond_type;
 
-  // (lower tag, higher tag, r0) of each bond removed here
+  // (lower tag, higher tag, r0) of each bond marked here; with newton_bond off both
+  // ranks that hold a bond mark it, but rounding may make one do so a step earlier:
+  // every rank deletes by the gathered list, whatever its own copy says
   std::vector<double> mine;
   for (int i = 0; i < nlocal; i++)
     for (int m = 0; m < num_bond[i]; m++) {
       const tagint jtag = bond_atom[i][m];
-      double *v = find(i, jtag);
+      const double *v = find(i, jtag);
       if (!v || v[STATUS] != REMOVED) continue;
       mine.push_back((double) MIN(tag[i], jtag));
       mine.push_back((double) MAX(tag[i], jtag));
       mine.push_back(v[R0]);
-      // the state block goes, and the last bond takes the slot
-      double *block = v - 1;
-      for (int k = 0; k < stride; k++) block[k] = 0.0;
-      const int last = num_bond[i] - 1;
-      bond_atom[i][m] = bond_atom[i][last];
-      bond_type[i][m] = bond_type[i][last];
-      num_bond[i]--;
-      m--;
     }
 
   int nmine = (int) mine.size();
@@ -178,6 +172,21 @@ void FixIceBondState::remove_handed_over()
                           }),
               pairs.end());
 
+  // the bond i-jtag leaves the bond list of local atom i (if i holds it), with its
+  // state block; the last bond takes its slot
+  auto drop_bond = [&](int i, tagint jtag) {
+    for (int m = 0; m < num_bond[i]; m++)
+      if (bond_atom[i][m] == jtag) {
+        double *v = find(i, jtag);
+        if (v)
+          for (int k = 0; k < stride; k++) v[k - 1] = 0.0;
+        const int last = num_bond[i] - 1;
+        bond_atom[i][m] = bond_atom[i][last];
+        bond_type[i][m] = bond_type[i][last];
+        num_bond[i]--;
+        return;
+      }
+  };
   auto drop_special = [this](int i, tagint jtag) {
     tagint *sp = atom->special[i];
     int *ns = atom->nspecial[i];
@@ -196,6 +205,7 @@ void FixIceBondState::remove_handed_over()
     for (const auto &end : {std::make_pair(a, b), std::make_pair(b, a)}) {
       const int i = atom->map(end.first);
       if (i < 0 || i >= nlocal) continue;
+      drop_bond(i, end.second);
       drop_special(i, end.second);
       state[i][nslot * stride + N_REMOVED] += 1.0;
       state[i][nslot * stride + L_REMOVED] += half_crack;

@@ -398,6 +398,7 @@ void FixIceBuoyancy::end_of_step()
   ediss += epending + first;
   epending = whole - first;
   drag_valid = false;
+  force_flag = 0;    // [6] changed: the sums are taken again when next asked for
 }
 
 double FixIceBuoyancy::compute_scalar()

@@ -34,6 +34,7 @@ IceBondBase::IceBondBase(LAMMPS *lmp) :
 
 void IceBondBase::settings(int narg, char **arg)
 {
+  handover_factor = 1.5;    // a bond_style command without the keyword restores the default
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (strcmp(arg[iarg], "handover") != 0)
       error->all(FLERR, "Illegal bond_style {} command: unknown keyword '{}' (allowed: handover F)",
@@ -68,11 +69,11 @@ FixIceBondState *IceBondBase::find_state(Modify *modify)
 
 double IceBondBase::step_dt(bool &newstep)
 {
-  newstep = update->ntimestep != laststep;
-  if (newstep) {
-    lastdt = (laststep < 0) ? 0.0 : update->dt;
-    laststep = update->ntimestep;
-  }
+  // the setup of a run repeats the last step computed, whatever its step number
+  // (reset_timestep may have changed it); the very first setup advances by 0
+  newstep = !update->setupflag && update->ntimestep != laststep;
+  if (newstep) lastdt = update->dt;
+  laststep = update->ntimestep;
   return lastdt;
 }
 
@@ -98,6 +99,13 @@ void IceBondBase::init_style()
 {
   if (atom->molecular != 1)
     error->all(FLERR, "Bond style {} requires an atom style with bonds (e.g. atom_style bond)",
+               style_name);
+  // the per-bond state is indexed by the whole bond list; bond_style hybrid hands each
+  // sub-style a list of its own
+  if (utils::strmatch(force->bond_style, "^hybrid"))
+    error->all(FLERR,
+               "Bond style {} cannot be a sub-style of bond_style hybrid: use it for all bond "
+               "types (types differ by their coefficients)",
                style_name);
   if (needs_ghost_velocity && !comm->ghost_velocity)
     error->all(FLERR,

@@ -148,7 +148,9 @@ void PairIceContact::compute(int eflag, int vflag)
 
   // a new step: the tangential springs move on and energy is dissipated; the
   // force computation at the setup of a run repeats the current step
-  const bool advance = !update->setupflag;
+  // (an energy minimization has no time and no velocities: nothing advances or damps)
+  const bool minimizing = update->whichflag == 2;
+  const bool advance = !update->setupflag && !minimizing;
 
   double **x = atom->x;
   double **v = atom->v;
@@ -213,6 +215,7 @@ void PairIceContact::compute(int eflag, int vflag)
 
       // unit normal n from j to i, overlap
       const double r = sqrt(rsq);
+      if (r == 0.0) continue;    // coincident nodes: no direction, no force
       const double rinv = 1.0 / r;
       const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
       const double delta = c.d - r;
@@ -226,7 +229,10 @@ void PairIceContact::compute(int eflag, int vflag)
       double vn = vrx * nx + vry * ny + vrz * nz;
       // the setup of a run repeats the forces of the current step: with the v_n
       // of that step (velocity-Verlet's half-step velocity), not the full-step one
-      if (!advance && memory && touch[jj]) vn = h[VN] * nx + h[VN + 1] * ny + h[VN + 2] * nz;
+      if (minimizing)
+        vn = 0.0;
+      else if (!advance && memory && touch[jj])
+        vn = h[VN] * nx + h[VN + 1] * ny + h[VN + 2] * nz;
 
       // normal force on i: spring + dashpot
       const double fn = c.kn * delta - c.damp * vn;
@@ -520,12 +526,13 @@ double *PairIceContact::find_history(int i, int j, double &sign)
 ------------------------------------------------------------------------- */
 
 double PairIceContact::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
-                              double /*factor_lj*/, double &fforce)
+                              double factor_lj, double &fforce)
 {
   for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
   fforce = 0.0;
   const Contact &c = contact[itype][jtype];
-  if (rsq >= c.dsq) return 0.0;
+  // bonded pairs (special weight 0) never get a contact force, as in compute()
+  if (rsq >= c.dsq || rsq == 0.0 || factor_lj == 0.0) return 0.0;
 
   double **x = atom->x;
   double **v = atom->v;
