@@ -72,4 +72,21 @@ case("b = 0, fracturing", {"jitter": 0.15, "b": 0.0, "ft": 3.0e5, "vpull": 0.3, 
 case("viscoelastic, fracturing", {"jitter": 0.15, "style": "ice/viscoelastic", "coeffs": "1e9 1.9e6 3 3e5",
                                   "vpull": 0.3, "every": 50}, True)
 case("b = 2.8e4, intact", {"jitter": 0.15, "b": 2.8e4, "ft": "inf", "vpull": 0.3, "every": 50}, False)
+
+# reset_timestep between two runs changes the step number only: the setup of the second
+# run repeats the last step (the visco-elastic state is not advanced once more), so the
+# split run ends where the continuous run does
+VISCO = {"jitter": 0.15, "style": "ice/viscoelastic", "coeffs": "1e9 1.9e6 3 3e5", "vpull": 0.3, "every": 1000}
+wd2 = workdir("restart_reset")
+rc1, out1 = run(FRACTURE + "run 2000\n", wd2, VISCO, expect_ok=False)
+rc2, out2 = run(FRACTURE + "run 1000\nreset_timestep 0\nrun 1000\n", wd2, VISCO, expect_ok=False)
+t1, t2 = thermo(out1), thermo(out2)
+if rc1 == 0 and rc2 == 0 and t1 and t2:
+    e1, e2 = t1[-1], t2[-1]
+    dpe = abs(e1["PotEng"] - e2["PotEng"]) / abs(e1["PotEng"])
+    check(dpe < 1e-9 and e1["c_cr[1]"] == e2["c_cr[1]"],
+          f"viscoelastic: run 1000 + reset_timestep 0 + run 1000 ends as run 2000 (pe within {dpe:.1e}, "
+          f"broken {int(e2['c_cr[1]'])} = {int(e1['c_cr[1]'])})")
+else:
+    check(False, f"viscoelastic reset_timestep runs failed (rc {rc1}, {rc2})")
 finish()
