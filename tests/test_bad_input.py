@@ -55,7 +55,9 @@ cases += [
     ("drive: all components free", IND + "fix d all ice/drive NULL NULL NULL\n", ["ice/drive", "NULL"]),
     ("drive: velocity not a number", IND + "fix d all ice/drive fast 0 NULL\n", ["ice/drive", "must be a number or NULL"]),
     ("drive: negative ramp", IND + "fix d all ice/drive 0 0.1 NULL ramp -1\n", ["ice/drive", "ramp time must be a number >= 0"]),
-    ("bond style as a hybrid sub-style", BOND + "bond_style hybrid ice/brittle harmonic\nbond_coeff 1 ice/brittle 1e9 0 1e5\nrun 0\n",
+    ("bond style as a hybrid sub-style",
+     BASE.format(style="bond", bondtypes="bond/types 2 extra/bond/per/atom 1") + "create_bonds single/bond 1 1 2\n"
+     + "bond_style hybrid ice/brittle harmonic\nbond_coeff 1 ice/brittle 1e9 0 1e5\nbond_coeff 2 harmonic 1.0 1.0\nrun 0\n",
      ["ice/brittle", "cannot be a sub-style of bond_style hybrid"]),
     ("handover below 1", BOND + "bond_style ice/brittle handover 0.5\n", ["ice/brittle", "handover", ">= 1"]),
     ("unknown bond_style keyword", BOND + "bond_style ice/brittle heal yes\n", ["ice/brittle", "unknown keyword 'heal'"]),
