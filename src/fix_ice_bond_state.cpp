@@ -263,7 +263,16 @@ int FixIceBondState::attach(int i, int m, tagint jtag)
       double *other = s + found * stride;
       for (int k = 0; k < stride; k++) std::swap(block[k], other[k]);
     } else {
-      // a new bond: its rest length is taken when a bond style first sees it
+      // a new bond (its rest length is taken when a bond style first sees it); the
+      // block that sat in slot m may belong to a bond now in a later slot: it moves to
+      // a free block, and is overwritten only when there is none (then it is stale)
+      if (block[0] != 0.0)
+        for (int mm = 0; mm < nslot; mm++)
+          if (mm != m && s[mm * stride] == 0.0) {
+            double *other = s + mm * stride;
+            for (int k = 0; k < stride; k++) std::swap(block[k], other[k]);
+            break;
+          }
       block[0] = want;
       for (int k = 1; k < stride; k++) block[k] = 0.0;
     }
