@@ -60,6 +60,9 @@ neighbor 0.3 bin
 neigh_modify delay 0 every 1 check ${check}
 velocity left set ${v} 0.0 0.0 units box
 velocity right set -${v} 0.0 0.0 units box
+"""
+# integration and the energy bookkeeping, shared by the fresh and the restarted runs
+RUN = """
 fix 1 all nve
 fix 2 all enforce2d
 compute cr all ice/cracks
@@ -77,7 +80,7 @@ run ${steps}
 
 
 def rubble(np, newton):
-    rc, out = run(DECK, wd, {"newton": newton, "every": 1, "steps": STEPS}, np=np, expect_ok=False)
+    rc, out = run(DECK + RUN, wd, {"newton": newton, "every": 1, "steps": STEPS}, np=np, expect_ok=False)
     return rc, out, thermo(out)
 
 
@@ -120,29 +123,17 @@ for np, newton in ((1, "on"), (2, "on"), (2, "off")):
 # removed at reneighbourings, whose times a restart changes (the neighbour lists are built
 # afresh): both runs reneighbour every step here, so that the counts can be compared
 HALF = STEPS // 2
-rc0, out0 = run(DECK, wd, {"every": HALF, "steps": STEPS, "check": "no"}, expect_ok=False)
-rc1, out1 = run(DECK.replace("run ${steps}", "run ${steps}\nwrite_restart handover.restart"), wd,
+rc0, out0 = run(DECK + RUN, wd, {"every": HALF, "steps": STEPS, "check": "no"}, expect_ok=False)
+rc1, out1 = run(DECK + RUN + "write_restart handover.restart\n", wd,
                 {"every": HALF, "steps": HALF, "check": "no"}, expect_ok=False)
 RESUME = """
 read_restart handover.restart
 comm_modify vel yes cutoff 3.0
 neighbor 0.3 bin
 neigh_modify delay 0 every 1 check no
-fix 1 all nve
-fix 2 all enforce2d
-compute cr all ice/cracks
-compute ed all ice/energy
-compute cp all pair ice/contact
-compute eb all pe bond
-compute ep all pe pair
-variable etot equal ke+c_eb+c_ep+c_ed[3]+c_cp[1]+c_cp[2]
-timestep 2.0e-5
-thermo 1000
-thermo_style custom step atoms bonds c_cr[1] ke c_eb c_ep c_ed[3] c_cp[1] c_cp[2] v_etot
-thermo_modify norm no format float %.15g lost error lost/bond error
-run {half}
-""".format(half=HALF)
-rc2, out2 = run(RESUME, wd, {}, expect_ok=False)
+variable dt index 2.0e-5
+""" + RUN
+rc2, out2 = run(RESUME, wd, {"every": 1000, "steps": HALF}, expect_ok=False)
 rows2 = thermo(out2)
 cont = thermo(out0)
 if rc0 == 0 and rc1 == 0 and rc2 == 0 and rows2 and cont:
