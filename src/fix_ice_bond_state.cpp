@@ -26,8 +26,8 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), check_blowup(0), cache_viscous(0), handover(0), handover_factor(1.5), contact_cutsq(nullptr),
-    nremoved(0), state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr), hotc(nullptr), maxhot(0), hot_dirty(false)
+    Fix(lmp, narg, arg), check_blowup(0), cache_viscous(0), handover(0), handover_factor(HANDOVER_DEFAULT), contact_cutsq(nullptr),
+    state(nullptr), nmax_state(0), maxlist(0), off1(nullptr), off2(nullptr), r0c(nullptr), statusc(nullptr), split(nullptr), hotc(nullptr), maxhot(0), hot_dirty(false)
 {
   if (narg != 4) error->all(FLERR, "Illegal fix ice/bond/state command: expected 1 argument (nvalues)");
   nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -68,22 +68,21 @@ int FixIceBondState::setmask()
   return PRE_EXCHANGE | MIN_PRE_EXCHANGE | POST_NEIGHBOR | MIN_POST_NEIGHBOR;
 }
 
-void FixIceBondState::setup_pre_exchange()
-{
-  sync();
-  remove_handed_over();
-}
-
+// before atoms migrate: the blocks get the current values, and handed-over bonds go
 void FixIceBondState::pre_exchange()
 {
   sync();
   remove_handed_over();
 }
 
+void FixIceBondState::setup_pre_exchange()
+{
+  pre_exchange();
+}
+
 void FixIceBondState::min_pre_exchange()
 {
-  sync();
-  remove_handed_over();
+  pre_exchange();
 }
 
 void FixIceBondState::post_run()
@@ -212,7 +211,6 @@ void FixIceBondState::remove_handed_over()
     }
   }
   atom->nbonds -= (bigint) pairs.size();
-  nremoved += (bigint) pairs.size();
 }
 
 void FixIceBondState::init()

@@ -80,13 +80,9 @@ class FixIceBondState : public Fix {
 
   // Per bond-list entry n, for force loops: rest length and status, copied
   // into contiguous arrays after each neighbour-list build (reading them costs
-  // a stream of 9 bytes per bond), and value k of the atoms' copies at
-  // base()[offset()[n] + k]. Hoist the pointers out of the loop.
+  // a stream of 9 bytes per bond). Hoist the pointers out of the loop.
   const double *r0_list() const { return r0c; }
   const unsigned char *status_list() const { return statusc; }
-  double *base() const { return state ? state[0] : nullptr; }
-  const int *offset() const { return off1; }
-  const int *offset2() const { return off2; }    // second local copy (newton_bond off), or -1
   // set value k of bond-list entry n in every local copy (and in the lists)
   void set(int n, int k, double value)
   {
@@ -130,6 +126,7 @@ class FixIceBondState : public Fix {
   // a bond: it is marked REMOVED, and at the next reneighbouring it is deleted
   // from the bond lists and the 1-2 special lists of both atoms, so that the
   // pair style's next neighbour list holds the pair as an ordinary contact.
+  static constexpr double HANDOVER_DEFAULT = 1.5;    // bond_style keyword handover
   int handover;
   double handover_factor;
   double **contact_cutsq;    // the pair style's cutsq[itype][jtype]
@@ -142,7 +139,6 @@ class FixIceBondState : public Fix {
   // crack length (2-D) or area (3-D) of one broken bond of rest length r0: the
   // dual-cell face it cuts (r0/sqrt(3); r0^2/(2 sqrt(2)) in 3-D)
   double crack_measure(double r0) const;
-  bigint nremoved;    // bonds removed at the hand-over so far (all ranks)
 
  private:
   int stride;       // 1 + nvalues

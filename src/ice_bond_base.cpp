@@ -26,7 +26,7 @@ using namespace LAMMPS_NS;
 
 IceBondBase::IceBondBase(LAMMPS *lmp) :
     Bond(lmp), state(nullptr), tally_energy(0), style_name("ice"), needs_ghost_velocity(false),
-    laststep(-1), lastdt(0.0), handover_factor(1.5)
+    laststep(-1), lastdt(0.0), handover_factor(FixIceBondState::HANDOVER_DEFAULT)
 {
 }
 
@@ -34,7 +34,7 @@ IceBondBase::IceBondBase(LAMMPS *lmp) :
 
 void IceBondBase::settings(int narg, char **arg)
 {
-  handover_factor = 1.5;    // a bond_style command without the keyword restores the default
+  handover_factor = FixIceBondState::HANDOVER_DEFAULT;    // a bond_style command without the keyword restores the default
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (strcmp(arg[iarg], "handover") != 0)
       error->all(FLERR, "Illegal bond_style {} command: unknown keyword '{}' (allowed: handover F)",
