@@ -184,6 +184,17 @@ for zeta in (0.0, 0.2):
 # --- 4. rubble: 1 vs 2 MPI ranks ----------------------------------------------------------
 # unbonded disks of two sizes in a periodic box, random velocities; type pairs with their
 # own coefficients (d = sum of the radii 0.5 and 0.4 m; ice-ice mu 0.3, others 0.1)
+# integration and output of the rubble runs, fresh and after read_restart
+RUN = """fix 1 all nve
+fix 2 all enforce2d
+compute cp all pair ice/contact
+compute pl all pair/local p1 p2 p4
+compute xi all reduce max c_pl[3]""" + LOCAL + """
+timestep 5.0e-4
+thermo 500
+thermo_style custom step ke pe c_cp[1] c_cp[2] press c_xi
+thermo_modify norm no format float %.15g
+"""
 RUBBLE = """
 variable newton index on
 variable zeta index 0.2
@@ -217,16 +228,7 @@ variable vy atom 2.0*cos(2.3*x-1.3*y)
 velocity all set v_vx v_vy 0.0 units box
 neighbor 0.2 bin
 neigh_modify delay 0 every 1 check yes
-fix 1 all nve
-fix 2 all enforce2d
-compute cp all pair ice/contact
-compute pl all pair/local p1 p2 p4
-compute xi all reduce max c_pl[3]""" + LOCAL + """
-timestep 5.0e-4
-thermo 500
-thermo_style custom step ke pe c_cp[1] c_cp[2] press c_xi
-thermo_modify norm no format float %.15g
-"""
+""" + RUN
 res = {}
 for newton in ("on", "off"):
     for np in (1, 2):
@@ -258,16 +260,7 @@ AFTER = """
 read_restart ${file}
 neighbor 0.2 bin
 neigh_modify delay 0 every 1 check yes
-fix 1 all nve
-fix 2 all enforce2d
-compute cp all pair ice/contact
-compute pl all pair/local p1 p2 p4
-compute xi all reduce max c_pl[3]""" + LOCAL + """
-timestep 5.0e-4
-thermo 500
-thermo_style custom step ke pe c_cp[1] c_cp[2] press c_xi
-thermo_modify norm no format float %.15g
-"""
+""" + RUN
 
 
 def again(zeta):
