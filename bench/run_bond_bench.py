@@ -7,7 +7,8 @@ Runs bench/in.bondbench (an intact 2-D triangular lattice, default 240 x 200 =
   harmonic          bond_style harmonic (built into LAMMPS; the baseline)
   brittle b=0       bond_style ice/brittle, dashpot off
   brittle b=2.8e4   bond_style ice/brittle, dashpot on (needs ghost velocities)
-  viscoelastic      bond_style ice/viscoelastic, k = 1e9, B = 19 MN s^(1/3) m^(-1/3), n = 3
+  viscoelastic      bond_style ice/viscoelastic, k = 1e9, B = 19 MN s^(1/3) m^(-1/3), n = 3,
+                    at its default tol (1e-9) and at each tol of --tols (default 1e-12 1e-6)
 
 interleaved, --repeats times, all in this one invocation. For each run it takes
 the Bond time of LAMMPS's timing breakdown ('Bond    |' line, avg column: the
@@ -85,6 +86,8 @@ def main():
     ap.add_argument("--nx", type=int, default=240, help="nodes per row (default 240)")
     ap.add_argument("--ny", type=int, default=200, help="rows, even (default 200)")
     ap.add_argument("--steps", type=int, default=2000, help="MD steps per run (default 2000)")
+    ap.add_argument("--tols", default="1e-12 1e-6",
+                    help="further tol values of ice/viscoelastic to time (default '1e-12 1e-6'; '' for none)")
     ap.add_argument("--b", default="2.8e4", help="dashpot of the 'b on' case, N s/m (default 2.8e4)")
     args = ap.parse_args()
     if args.np < 1 or args.repeats < 1 or args.ny % 2:
@@ -96,7 +99,8 @@ def main():
         ("ice/brittle b=0", {"style": "ice/brittle", "b": 0}),
         (f"ice/brittle b={args.b}", {"style": "ice/brittle", "b": args.b}),
         ("ice/viscoelastic B=1.9e7", {"style": "ice/viscoelastic", "b": 0}),
-    ]
+    ] + [(f"ice/viscoelastic tol {t}", {"style": "ice/viscoelastic", "b": 0, "tol": t})
+         for t in args.tols.split()]
     common = {"nx": args.nx, "ny": args.ny, "steps": args.steps}
     times = {name: [] for name, _ in cases}
     nbonds = None

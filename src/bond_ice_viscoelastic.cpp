@@ -33,7 +33,8 @@ using namespace LAMMPS_NS;
 using State = FixIceBondState;
 
 BondIceViscoelastic::BondIceViscoelastic(LAMMPS *lmp) :
-    IceBondBase(lmp), k(nullptr), B(nullptr), nexp(nullptr), ft(nullptr)
+    IceBondBase(lmp), k(nullptr), B(nullptr), nexp(nullptr), ft(nullptr),
+    tol(IceLattice::MaxwellGlen::TOL_DEFAULT)
 {
   style_name = "ice/viscoelastic";
   writedata = 1;
@@ -63,7 +64,7 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
   const bool tally = tally_energy && newstep;
   glen.clear();
   glen.emplace_back(1.0, 1.0, 3.0, 0.0);    // type 0: unused
-  for (int i = 1; i <= atom->nbondtypes; i++) glen.emplace_back(k[i], B[i], nexp[i], dt);
+  for (int i = 1; i <= atom->nbondtypes; i++) glen.emplace_back(k[i], B[i], nexp[i], dt, tol);
   coeffs.resize(atom->nbondtypes + 1);
   for (int i = 1; i <= atom->nbondtypes; i++) coeffs[i] = {k[i], ft[i], 0.5 / k[i]};
 
@@ -119,7 +120,11 @@ template <int EVFLAG, int NEWTON_BOND> void BondIceViscoelastic::eval(bool newst
     if (status[n] == State::INTACT) {
       // spring = dashpot at the end of the step: the implicit Maxwell-Glen step
       const double dv_old = newstep ? h[0] : h[1];
-      const auto step = glen_t[type].step(delta, dv_old, h[2]);
+      // (one Newton step from the last step's rate; the general solver where
+      // that is not accurate to tol)
+      const IceLattice::MaxwellGlen &g = glen_t[type];
+      IceLattice::MaxwellStep step;
+      if (!g.step_warm(delta, dv_old, h[2], step)) step = g.step_cold(delta, dv_old, h[2]);
       fs = step.force;
       h[0] = step.dv;
       h[1] = dv_old;
@@ -176,6 +181,18 @@ void BondIceViscoelastic::allocate()
   for (int i = 1; i < np1; i++) setflag[i] = 0;
 }
 
+/* bond_style ice/viscoelastic [tol T] [handover F] */
+
+bool BondIceViscoelastic::parse_keyword(const char *name, const char *value)
+{
+  if (strcmp(name, "tol") != 0) return false;
+  const double t = utils::numeric(FLERR, value, false, lmp);
+  if (!(t >= 1e-15 && t <= 1e-3))
+    error->all(FLERR, "Bond_style ice/viscoelastic: tol must be between 1e-15 and 1e-3, got {}", value);
+  tol = t;
+  return true;
+}
+
 /* bond_coeff T k B n Ft */
 
 void BondIceViscoelastic::coeff(int narg, char **arg)
@@ -201,6 +218,7 @@ void BondIceViscoelastic::coeff(int narg, char **arg)
 void BondIceViscoelastic::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
+  fwrite(&tol, sizeof(double), 1, fp);
   write_step(fp);
   fwrite(&k[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&B[1], sizeof(double), atom->nbondtypes, fp);
@@ -211,6 +229,8 @@ void BondIceViscoelastic::write_restart(FILE *fp)
 void BondIceViscoelastic::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
+  if (comm->me == 0) utils::sfread(FLERR, &tol, sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(&tol, 1, MPI_DOUBLE, 0, world);
   read_step(fp);
   allocate();
   double *arrays[4] = {k, B, nexp, ft};

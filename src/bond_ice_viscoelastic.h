@@ -35,6 +35,7 @@ class BondIceViscoelastic : public IceBondBase {
 
  protected:
   double *k, *B, *nexp, *ft;    // spring (N/m), dashpot B, Glen exponent n, strength (N)
+  double tol;    // bond_style keyword tol: accuracy of the one-Newton-step update (n = 3)
   std::vector<IceLattice::MaxwellGlen> glen;    // per type, for this step's dt
   struct TypeCoeff {
     double k, ft, half_kinv;
@@ -42,6 +43,9 @@ class BondIceViscoelastic : public IceBondBase {
   std::vector<TypeCoeff> coeffs;    // per type, side by side, for compute()
 
   void allocate();
+  void reset_keywords() override { tol = IceLattice::MaxwellGlen::TOL_DEFAULT; }
+  bool parse_keyword(const char *name, const char *value) override;
+  const char *allowed_keywords() const override { return "tol T, handover F"; }
   template <int EVFLAG, int NEWTON_BOND> void eval(bool newstep, bool tally);
 };
 

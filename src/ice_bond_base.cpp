@@ -30,23 +30,28 @@ IceBondBase::IceBondBase(LAMMPS *lmp) :
 {
 }
 
-/* bond_style ice/... [handover F] */
+/* bond_style ice/... [handover F] [keywords of the style] */
 
 void IceBondBase::settings(int narg, char **arg)
 {
-  handover_factor = FixIceBondState::HANDOVER_DEFAULT;    // a bond_style command without the keyword restores the default
+  // a bond_style command without a keyword restores its default
+  handover_factor = FixIceBondState::HANDOVER_DEFAULT;
+  reset_keywords();
   for (int iarg = 0; iarg < narg; iarg += 2) {
-    if (strcmp(arg[iarg], "handover") != 0)
-      error->all(FLERR, "Illegal bond_style {} command: unknown keyword '{}' (allowed: handover F)",
-                 style_name, arg[iarg]);
     if (iarg + 1 >= narg)
-      error->all(FLERR, "Illegal bond_style {} command: keyword handover needs a value", style_name);
-    const double f = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    if (!(f >= 1.0) || std::isinf(f))
-      error->all(FLERR,
-                 "Bond_style {}: handover must be a finite multiple of the rest length r0, >= 1, got {}",
-                 style_name, arg[iarg + 1]);
-    handover_factor = f;
+      error->all(FLERR, "Illegal bond_style {} command: keyword {} needs a value (allowed: {})",
+                 style_name, arg[iarg], allowed_keywords());
+    if (strcmp(arg[iarg], "handover") == 0) {
+      const double f = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(f >= 1.0) || std::isinf(f))
+        error->all(FLERR,
+                   "Bond_style {}: handover must be a finite multiple of the rest length r0, >= 1, got {}",
+                   style_name, arg[iarg + 1]);
+      handover_factor = f;
+    } else if (!parse_keyword(arg[iarg], arg[iarg + 1])) {
+      error->all(FLERR, "Illegal bond_style {} command: unknown keyword '{}' (allowed: {})", style_name,
+                 arg[iarg], allowed_keywords());
+    }
   }
 }
 

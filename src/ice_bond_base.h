@@ -41,6 +41,12 @@ class IceBondBase : public Bond {
   double handover_factor;       // bond_style keyword handover: a broken bond's atoms this
                                 // many r0 apart (and beyond contact) go to pair ice/contact
 
+  // further bond_style keywords of one style: reset them to their defaults;
+  // parse one (return false for a keyword the style does not know)
+  virtual void reset_keywords() {}
+  virtual bool parse_keyword(const char * /*name*/, const char * /*value*/) { return false; }
+  virtual const char *allowed_keywords() const { return "handover F"; }
+
   // a force computation for a new step advances the state by dt; a second one
   // for the same step (the setup of a following run, or after read_restart)
   // repeats it from the same start. The first ever advances by 0 (the state at

@@ -23,9 +23,12 @@
    method w <- (2 w^3 + q)/(3 w^2 + p), on the signed rate and q = e/dt (the
    cubic is odd, so no branch on the sign; while w and q agree in sign, a
    ratio of terms of one sign: no cancellation), usually converges in one
-   iteration; it is accepted when its residual shows that the next change
-   would be below 1e-10 |w|; otherwise (at most 6 iterations, e.g. after the
-   rate reversed) the closed form above is used.
+   iteration. step() accepts an iterate when its residual shows that the
+   next change would be below 1e-10 |w|; otherwise (at most 6 iterations,
+   e.g. after the rate reversed) the closed form above is used. The force
+   loop calls step_warm() first: one Newton step, accepted on a cheaper test
+   with a tolerance of its own (bond_style keyword tol, 1e-9 by default; see
+   there), and step() only where that is not accepted.
 ------------------------------------------------------------------------- */
 
 #ifndef ICE_GLEN_SOLVER_H
@@ -43,13 +46,61 @@ struct MaxwellStep {
 
 // One element's constants for a time step dt; step() advances one element.
 struct MaxwellGlen {
+  // default accuracy of step_warm(): the rate to 1e-9 of max(|w0|, |w|)
+  static constexpr double TOL_DEFAULT = 1e-9;
+
   double k, B, n, dt;
   double p, dtinv;    // n = 3: p = B/(k dt); 1/dt
+  double weak_p;      // n = 3 and dt > 0: 0.9e8 p, step_warm()'s limit on w0^2; else -1
+  double tol_d2;      // n = 3 and dt > 0: tol p / 5, step_warm()'s limit on d^2; else -1
+  double p_fast;      // n = 3 and dt > 0: p; else 1 (step_warm() then never accepts)
 
-  MaxwellGlen(double k_, double B_, double n_, double dt_) :
+  MaxwellGlen(double k_, double B_, double n_, double dt_, double tol = TOL_DEFAULT) :
       k(k_), B(B_), n(n_), dt(dt_), p(dt_ > 0.0 ? B_ / (k_ * dt_) : 0.0),
-      dtinv(dt_ > 0.0 ? 1.0 / dt_ : 0.0)
+      dtinv(dt_ > 0.0 ? 1.0 / dt_ : 0.0), weak_p((n_ == 3.0 && dt_ > 0.0) ? 0.9e8 * p : -1.0),
+      tol_d2((n_ == 3.0 && dt_ > 0.0) ? 0.2 * tol * p : -1.0),
+      p_fast((n_ == 3.0 && dt_ > 0.0) ? p : 1.0)
   {
+  }
+
+  // The common case, kept small for the force loop: n = 3, one Newton step
+  // from the rate of the bond's previous step, w0. Returns false, with out
+  // untouched, when that step is not accepted; the caller then calls
+  // step_cold(). Error bound: for the cubic, g(w) = (2 w0 + w) d^2 exactly
+  // at the iterate w = w0 + d, and g' >= p everywhere, so |w - w_root| <=
+  // |2 w0 + w| d^2 / p; with s = max(|w0|, |w|) >= max(|w0|, |d|/2),
+  // |2 w0 + w| <= 3 |w0| + |d| <= 5 s, so d^2 <= tol p / 5 puts the rate
+  // within tol s of the root: one comparison, whose threshold is a constant
+  // of the bond type, waits on the iterate (relative to |w| itself while
+  // the rate keeps its sign; a rate that reverses is resolved to tol of its
+  // previous size). Only while w0^2 <= 0.9e8 p (then w^2 < 1e8 p: the dashpot
+  // takes at most 1 - 1e-8 of e, so dv stays between dv_old and delta, to
+  // within the tolerance of the rate, without a clamp); a weaker dashpot (3 w^2 >> p) or a larger change of the rate
+  // goes to step_cold().
+#if defined(__GNUC__)
+  __attribute__((always_inline))
+#endif
+  inline bool step_warm(double delta, double dv_old, double w0, MaxwellStep &out) const
+  {
+    const double w02 = w0 * w0;
+    const double dginv = 1.0 / (3.0 * w02 + p_fast);    // 1/g'(w0): needs w0 only, starts early
+    const double thr = (w02 <= weak_p) ? tol_d2 : -1.0;
+    const double e = delta - dv_old;
+    const double q = e * dtinv;
+    const double w = (2.0 * w02 * w0 + q) * dginv;
+    const double d = w - w0;
+    if (!(d * d <= thr)) return false;
+    out = {dv_old + (dt * w) * (w * w), B * w, w};
+    return true;
+  }
+
+  // everything else, out of line so that the force loop stays small
+#if defined(__GNUC__)
+  __attribute__((noinline))
+#endif
+  MaxwellStep step_cold(double delta, double dv_old, double wguess) const
+  {
+    return step(delta, dv_old, wguess);
   }
 
 #if defined(__GNUC__)
@@ -65,14 +116,23 @@ struct MaxwellGlen {
       double w = wguess;
       bool done = false;
       if (w != 0.0) {
-        // Newton from the previous step's rate; accept an iterate once its
-        // residual shows that the next change would be below 1e-10 |w|:
-        // |g(w)| <= 1e-10 |w| g'(w) (no extra division)
+        // Newton from the previous step's rate. For the cubic the residual
+        // of an iterate w1 = w0 + d is exact and free of cancellation,
+        // g(w1) = (2 w0 + w1) d^2, so the next Newton change would be
+        // (2 w0 + w1) d^2 / g'(w1), with g'(w1) >= p: the iterate is accepted
+        // when |2 w0 + w1| d^2 <= 1e-10 p |w1| (then that change is below
+        // 1e-10 |w1|), with no division and a short chain after w1
         for (int iter = 0; iter < 6; iter++) {
+          // the reciprocal of g'(w0) needs the old rate only: in the first
+          // iteration it is computed while the bond length is still being
+          // found, so the elongation waits on a multiplication, not a division
           const double w2 = w * w;
-          w = (2.0 * w2 * w + q) / (3.0 * w2 + p);
-          const double wn2 = w * w;
-          if (std::fabs((wn2 + p) * w - q) <= 1e-10 * std::fabs(w) * (3.0 * wn2 + p)) {
+          const double dginv = 1.0 / (3.0 * w2 + p);
+          const double w1 = (2.0 * w2 * w + q) * dginv;
+          const double d = w1 - w;
+          const double conv = std::fabs(2.0 * w + w1) * d * d;
+          w = w1;
+          if (conv <= 1e-10 * p * std::fabs(w1)) {
             done = true;
             break;
           }

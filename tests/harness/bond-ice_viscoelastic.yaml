@@ -14,7 +14,7 @@ post_commands: ! |
   run 0 post no
   change_box all x scale 1.0101010101010102 y scale 1.0050251256281406 z scale 1.015228426395939 remap
 input_file: in.fourmol
-bond_style: ice/viscoelastic
+bond_style: ice/viscoelastic tol 1e-12
 bond_coeff: ! |
   1 500.0 2000.0 3 inf
   2 600.0 3000.0 3 inf
