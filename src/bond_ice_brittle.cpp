@@ -26,7 +26,7 @@ using namespace LAMMPS_NS;
 
 using State = FixIceBondState;
 
-BondIceBrittle::BondIceBrittle(LAMMPS *lmp) : IceBondBase(lmp), k(nullptr), b(nullptr), ft(nullptr), tally_dt(-1.0)
+BondIceBrittle::BondIceBrittle(LAMMPS *lmp) : IceBondBase(lmp), k(nullptr), b(nullptr), ft(nullptr), break_spring(0), tally_dt(-1.0)
 {
   style_name = "ice/brittle";
   writedata = 1;
@@ -86,7 +86,7 @@ void BondIceBrittle::compute(int eflag, int vflag)
   coeffs.resize(ntypes + 1);
   int ndashpot = 0;
   for (int i = 1; i <= ntypes; i++) {
-    coeffs[i] = {k[i], b[i], ft[i]};
+    coeffs[i] = {k[i], b[i], ft[i], break_spring ? 0.0 : b[i]};
     if (b[i] != 0.0) ndashpot++;
   }
   const int dashpot = (ndashpot == 0) ? DASHPOT_NONE : (ndashpot == ntypes) ? DASHPOT_ALL : DASHPOT_SOME;
@@ -160,16 +160,22 @@ template <int EVFLAG, int NEWTON_BOND, int DASHPOT, int TALLY> void BondIceBritt
     // spring plus dashpot, tension positive; dr/dt = (x1 - x2).(v1 - v2) / r
     double fs = c.k * dr;
     double rdot = 0.0;
+    bool over = fs > c.ft;    // the breaking test, fs > Ft
     if (DASHPOT == DASHPOT_ALL || (DASHPOT == DASHPOT_SOME && c.b != 0.0)) {
       const double *const v1 = vv + 3 * i1;
       const double *const v2 = vv + 3 * i2;
       const XYPair dotxy = delxy * (load_xy(v1) - load_xy(v2));
-      rdot = rinv * (dotxy[0] + dotxy[1] + delz * (v1[2] - v2[2]));
+      const double rrdot = dotxy[0] + dotxy[1] + delz * (v1[2] - v2[2]);    // r dr/dt
+      rdot = rinv * rrdot;
       fs += c.b * rdot;
+      // the same test multiplied by r, so that it need not wait for the division
+      // 1/r: k dr r + b r dr/dt > Ft r (false at r = 0, as fs = -k r0 there);
+      // with break spring (b_break = 0) the spring's force alone is tested
+      over = c.k * dr * r + c.b_break * rrdot > c.ft * r;
     }
 
     bool intact = status[n] == State::INTACT;
-    if (intact && fs > c.ft) {
+    if (intact && over) {
       state->set(n, State::STATUS, State::BROKEN);
       intact = false;
       // the spring's energy in tension is released
@@ -232,6 +238,20 @@ void BondIceBrittle::allocate()
   for (int i = 1; i < np1; i++) setflag[i] = 0;
 }
 
+/* bond_style ice/brittle [break total|spring] [handover F] */
+
+bool BondIceBrittle::parse_keyword(const char *name, const char *value)
+{
+  if (strcmp(name, "break") != 0) return false;
+  if (strcmp(value, "total") == 0)
+    break_spring = 0;
+  else if (strcmp(value, "spring") == 0)
+    break_spring = 1;
+  else
+    error->all(FLERR, "Bond_style ice/brittle: break must be total or spring, got '{}'", value);
+  return true;
+}
+
 /* bond_coeff T k b Ft */
 
 void BondIceBrittle::coeff(int narg, char **arg)
@@ -267,6 +287,7 @@ void BondIceBrittle::init_style()
 void BondIceBrittle::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
+  fwrite(&break_spring, sizeof(int), 1, fp);
   fwrite(&k[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&b[1], sizeof(double), atom->nbondtypes, fp);
   fwrite(&ft[1], sizeof(double), atom->nbondtypes, fp);
@@ -276,6 +297,8 @@ void BondIceBrittle::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   allocate();
+  if (comm->me == 0) utils::sfread(FLERR, &break_spring, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&break_spring, 1, MPI_INT, 0, world);
   if (comm->me == 0) {
     utils::sfread(FLERR, &k[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
     utils::sfread(FLERR, &b[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);

@@ -1,6 +1,8 @@
 """One bond pulled at constant velocity breaks in the first step in which its force
 exceeds Ft; afterwards it carries no tension, but it carries compression again when
-pushed back below r0 (F = min(0, k (r - r0) + b dr/dt)).
+pushed back below r0 (F = min(0, k (r - r0) + b dr/dt)). With `bond_style ice/brittle
+break spring` the breaking test compares the spring's force alone, k (r - r0), with Ft
+(the force itself still has the dashpot).
 
 Atom 1 is held at rest (its bond force is read from fix setforce), atom 2 moves at
 +v, then at -v. Its position at step n is exact (x2 = x20 +- n v dt), so the force of
@@ -46,16 +48,20 @@ wd = workdir("break")
 cases = [dict(k=1.0e9, b=0.0, ft=1.05e5, v=0.1, dt=1.0e-4, r0=1.0),
          dict(k=1.0e9, b=2.8e4, ft=1.0e5, v=0.1, dt=1.0e-4, r0=1.0),
          dict(k=3.0e7, b=1.0e3, ft=2.5e4, v=0.37, dt=2.0e-4, r0=0.83)]
-for c in cases:
-    for newton in ("on", "off"):
+runs = [(c, newton, "total") for c in cases for newton in ("on", "off")]
+# break spring, with Ft half a step's spring increment off a tie with k n v dt
+runs += [(dict(c, ft=c["ft"] + 0.5 * c["k"] * c["v"] * c["dt"]), "on", "spring") for c in cases if c["b"] > 0.0]
+for c, newton, breakon in runs:
         k, b, ft, v, dt, r0 = (c[x] for x in ("k", "b", "ft", "v", "dt", "r0"))
-        # first step n with k n v dt + b v > Ft
-        nbreak = math.floor((ft - b * v) / (k * v * dt)) + 1
+        bt = b if breakon == "total" else 0.0    # the dashpot's share in the breaking test
+        # first step n with k n v dt + bt v > Ft
+        nbreak = math.floor((ft - bt * v) / (k * v * dt)) + 1
         n1 = nbreak + 20
         n2 = 2 * n1 + 20
-        _, out = run(DECK, wd, dict(c, newton=newton, n1=n1, n2=n2))
+        deck = DECK if breakon == "total" else DECK.replace("bond_style ice/brittle", "bond_style ice/brittle break spring")
+        _, out = run(deck, wd, dict(c, newton=newton, n1=n1, n2=n2))
         rows = thermo(out)
-        label = f"k={k:g} b={b:g} Ft={ft:g} v={v:g} newton {newton}"
+        label = f"k={k:g} b={b:g} Ft={ft:g} v={v:g} newton {newton} break {breakon}"
         ok_before = ok_after = ok_comp = ok_total = True
         first_broken = first_over = None
         for r in rows:
@@ -63,7 +69,7 @@ for c in cases:
             fexp = k * dr + b * r["v_v2"]    # atom 1 is at rest: dr/dt = vx of atom 2
             f = r["f_hold1[1]"]              # bond force on atom 1, tension > 0
             broken = r["c_cr[1]"] > 0.5
-            if fexp > ft and first_over is None:
+            if fexp - (b - bt) * r["v_v2"] > ft and first_over is None:
                 first_over = int(r["Step"])
             ok_total &= r["c_cr[1]"] + r["c_cr[3]"] == 1
             if broken and first_broken is None:

@@ -8,6 +8,7 @@
 #   sh run_sweep.sh                                   (from any directory)
 #   SEEDS="4871 11 22" sh run_sweep.sh                (3 lattices per strength)
 #   BH=0 sh run_sweep.sh                              (no dashpot: b = 0)
+#   BREAK=spring sh run_sweep.sh                      (the spring's force alone breaks a bond)
 #   SIGTS="0.4" V=0.055 TAG=half sh run_sweep.sh      (half the velocity)
 #   LMP="mpirun -np 2 ../../build/lmp_ice" sh run_sweep.sh
 #
@@ -21,6 +22,9 @@
 #   BH     dashpot constant b per metre of thickness, N s/m (default: that of
 #          MATERIAL, 28e3); when set, a temporary copy of MATERIAL with ice_bh = BH
 #          is used (and removed at the end)
+#   BREAK  total/spring: what ice/brittle's breaking test compares with Ft, the
+#          spring plus the dashpot (default, the paper's "normal force") or the
+#          spring alone (bond_style keyword break)
 #   MATERIAL  (default ../../potentials/sea_ice.brittle; sigma_t is set by SIGTS)
 #   TAG    prefix of the output files       (default brittle, or brittle_bh<BH>)
 #   FIGS   yes/no: make Figs 9 and 10       (default yes)
@@ -52,11 +56,13 @@ if [ -n "$BH" ]; then
     MATERIAL=$mat
     TAG=${TAG:-brittle_bh$BH}
 fi
+BREAK=${BREAK:-total}
+[ "$BREAK" = total ] || TAG=${TAG:-brittle_break$BREAK}
 TAG=${TAG:-brittle}
 
 nrun=0
 for s in $SIGTS; do for seed in $SEEDS; do nrun=$((nrun + 1)); done; done
-echo "ICELATTICE indentation sweep $TAG: $nrun runs, sigma_t = $SIGTS MPa, seeds $SEEDS, v = $V m/s, w = $W m, dmax = $DMAX m, material $MATERIAL"
+echo "ICELATTICE indentation sweep $TAG: $nrun runs, sigma_t = $SIGTS MPa, seeds $SEEDS, v = $V m/s, w = $W m, dmax = $DMAX m, break $BREAK, material $MATERIAL"
 
 if [ "${RUN:-yes}" != no ]; then
     t0=$(date +%s.%N)
@@ -69,7 +75,8 @@ if [ "${RUN:-yes}" != no ]; then
             ts=$(date +%s.%N)
             $LMP -in in.indentation -log "log.$name" -screen none \
                 -var material "$MATERIAL" -var sigt "${s}e6" -var seed "$seed" \
-                -var v "$V" -var ramp "$RAMP" -var w "$W" -var dmax "$DMAX" -var out "$name.dat"
+                -var v "$V" -var ramp "$RAMP" -var w "$W" -var dmax "$DMAX" -var breakon "$BREAK" \
+                -var out "$name.dat"
             te=$(date +%s.%N)
             line=$(grep "^ICELATTICE indentation: peak" "log.$name" || true)
             if [ -z "$line" ]; then
