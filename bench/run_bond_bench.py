@@ -8,7 +8,7 @@ Runs bench/in.bondbench (an intact 2-D triangular lattice, default 240 x 200 =
   brittle b=0       bond_style ice/brittle, dashpot off
   brittle b=2.8e4   bond_style ice/brittle, dashpot on (needs ghost velocities)
   viscoelastic      bond_style ice/viscoelastic, k = 1e9, B = 19 MN s^(1/3) m^(-1/3), n = 3,
-                    at its default tol (1e-9) and at each tol of --tols (default 1e-12 1e-6)
+                    at its default tol (1e-6) and at each tol of --tols (default 1e-12 1e-9)
 
 interleaved, --repeats times, all in this one invocation. For each run it takes
 the Bond time of LAMMPS's timing breakdown ('Bond    |' line, avg column: the
@@ -86,8 +86,8 @@ def main():
     ap.add_argument("--nx", type=int, default=240, help="nodes per row (default 240)")
     ap.add_argument("--ny", type=int, default=200, help="rows, even (default 200)")
     ap.add_argument("--steps", type=int, default=2000, help="MD steps per run (default 2000)")
-    ap.add_argument("--tols", default="1e-12 1e-6",
-                    help="further tol values of ice/viscoelastic to time (default '1e-12 1e-6'; '' for none)")
+    ap.add_argument("--tols", default="1e-12 1e-9",
+                    help="further tol values of ice/viscoelastic to time (default '1e-12 1e-9'; '' for none)")
     ap.add_argument("--b", default="2.8e4", help="dashpot of the 'b on' case, N s/m (default 2.8e4)")
     args = ap.parse_args()
     if args.np < 1 or args.repeats < 1 or args.ny % 2:

@@ -88,10 +88,11 @@ template <int EVFLAG, int NEWTON_BOND> void BondIceViscoelastic::eval(bool newst
   const int *__restrict const bondlist = neighbor->bondlist[0];
   const double *__restrict const r0 = state->r0_list();
   const unsigned char *const status = state->status_list();    // set() writes it
-  // the bond's viscous elongation now and at the start of the step, and the
-  // dashpot's rate^(1/n): hot[3n], hot[3n+1], hot[3n+2] (contiguous per bond)
-  static_assert(State::NHOT == 3 && State::DELTA_V_OLD == State::DELTA_V + 1 &&
-                    State::RATE_W == State::DELTA_V + 2,
+  // the bond's viscous elongation now and at the start of the step, the dashpot's
+  // rate^(1/n) in the step and the one it was solved from: hot[4n] ... hot[4n+3]
+  // (contiguous per bond)
+  static_assert(State::NHOT == 4 && State::DELTA_V_OLD == State::DELTA_V + 1 &&
+                    State::RATE_W == State::DELTA_V + 2 && State::RATE_W_OLD == State::DELTA_V + 3,
                 "the layout of the per-bond viscous values");
   double *__restrict const hot = state->hot_list();
   const IceLattice::MaxwellGlen *__restrict const glen_t = glen.data();
@@ -114,21 +115,25 @@ template <int EVFLAG, int NEWTON_BOND> void BondIceViscoelastic::eval(bool newst
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
     const double rinv = (r > 0.0) ? 1.0 / r : 0.0;    // coincident nodes: no direction, no force
     const double delta = r - r0[n];    // elongation: spring plus dashpot
-    double *const h = hot + 3 * n;    // [0] delta_v, [1] delta_v at the step's start, [2] rate
+    // [0] delta_v, [1] delta_v at the step's start, [2] rate, [3] the rate solved from
+    double *const h = hot + State::NHOT * n;
 
     double fs;    // tension positive
     if (status[n] == State::INTACT) {
       // spring = dashpot at the end of the step: the implicit Maxwell-Glen step
+      // a repeated solve of a step starts from the same values as the first
       const double dv_old = newstep ? h[0] : h[1];
+      const double w_old = newstep ? h[2] : h[3];
       // (one Newton step from the last step's rate; the general solver where
       // that is not accurate to tol)
       const IceLattice::MaxwellGlen &g = glen_t[type];
       IceLattice::MaxwellStep step;
-      if (!g.step_warm(delta, dv_old, h[2], step)) step = g.step_cold(delta, dv_old, h[2]);
+      if (!g.step_warm(delta, dv_old, w_old, step)) step = g.step_cold(delta, dv_old, w_old);
       fs = step.force;
       h[0] = step.dv;
       h[1] = dv_old;
       h[2] = step.w;
+      h[3] = w_old;
       // the dashpot's work in this step: its force times its elongation
       if (tally) state->add_energy(n, State::E_DAMP, fs * (step.dv - dv_old));
       if (fs > c.ft) {    // breaks at the end of the step: its spring lets go

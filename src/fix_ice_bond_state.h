@@ -36,8 +36,9 @@ class FixIceBondState : public Fix {
   // value indices shared by the IceLattice bond styles
   // (DELTA_V: viscous elongation at the end of the last step computed,
   //  DELTA_V_OLD: at its start, RATE_W: the dashpot's rate^(1/n) in it, signed, the
-  //  warm start of the next step's solve; ice/viscoelastic)
-  enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3, RATE_W = 4 };
+  //  warm start of the next step's solve, RATE_W_OLD: the warm start this step's
+  //  solve had, so that a repeated solve of the step is bit-identical; ice/viscoelastic)
+  enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3, RATE_W = 4, RATE_W_OLD = 5 };
   // per-atom accumulators after the slots: energy (J) dissipated by dashpots
   // (and by broken elements letting go), energy released by breaking; bonds of
   // the atom removed at the hand-over to contacts (count), and their crack
@@ -90,15 +91,15 @@ class FixIceBondState : public Fix {
     if (off2[n] >= 0) state[0][off2[n] + k] = value;
     if (k == R0) r0c[n] = value;
     if (k == STATUS) statusc[n] = (unsigned char) value;
-    if (k >= DELTA_V && k <= RATE_W && hotc) hotc[NHOT * n + k - DELTA_V] = value;
+    if (k >= DELTA_V && k <= RATE_W_OLD && hotc) hotc[NHOT * n + k - DELTA_V] = value;
   }
 
-  // ice/viscoelastic's values DELTA_V, DELTA_V_OLD, RATE_W of bond-list entry n,
+  // ice/viscoelastic's values DELTA_V, DELTA_V_OLD, RATE_W, RATE_W_OLD of bond-list entry n,
   // at hot_list()[NHOT * n + k - DELTA_V]: with cache_viscous set (by that style),
   // they live in this contiguous list between neighbour-list builds, and go back
   // to the atoms' blocks (sync()) before atoms migrate or are sorted, before a
   // restart is written, when find() is asked, and after each run
-  static constexpr int NHOT = 3;
+  static constexpr int NHOT = 4;
   int cache_viscous;
   double *hot_list()
   {

@@ -26,7 +26,7 @@ class IceBondBase : public Bond {
 
   // ID of the fix that holds the per-bond state of all IceLattice bond styles
   static constexpr const char *STATE_FIX_ID = "ICE_BOND_STATE";
-  static constexpr int NVALUES = 5;    // r0, status, delta_v, delta_v_old, rate_w
+  static constexpr int NVALUES = 6;    // r0, status, delta_v, delta_v_old, rate_w, rate_w_old
 
   FixIceBondState *state;
   // the per-bond state fix of this LAMMPS instance, or nullptr before the first run

@@ -27,7 +27,7 @@
    next change would be below 1e-10 |w|; otherwise (at most 6 iterations,
    e.g. after the rate reversed) the closed form above is used. The force
    loop calls step_warm() first: one Newton step, accepted on a cheaper test
-   with a tolerance of its own (bond_style keyword tol, 1e-9 by default; see
+   with a tolerance of its own (bond_style keyword tol, 1e-6 by default; see
    there), and step() only where that is not accepted.
 ------------------------------------------------------------------------- */
 
@@ -46,19 +46,20 @@ struct MaxwellStep {
 
 // One element's constants for a time step dt; step() advances one element.
 struct MaxwellGlen {
-  // default accuracy of step_warm(): the rate to 1e-9 of max(|w0|, |w|)
-  static constexpr double TOL_DEFAULT = 1e-9;
+  // default accuracy of step_warm(): the rate to 1e-6 of max(|w0|, |w|), far
+  // below the error of the backward-Euler step itself (first order in dt)
+  static constexpr double TOL_DEFAULT = 1e-6;
 
   double k, B, n, dt;
   double p, dtinv;    // n = 3: p = B/(k dt); 1/dt
   double weak_p;      // n = 3 and dt > 0: 0.9e8 p, step_warm()'s limit on w0^2; else -1
-  double tol_d2;      // n = 3 and dt > 0: tol p / 5, step_warm()'s limit on d^2; else -1
+  double tol_d2;      // n = 3 and dt > 0: tol p / 3, step_warm()'s limit on d^2; else -1
   double p_fast;      // n = 3 and dt > 0: p; else 1 (step_warm() then never accepts)
 
   MaxwellGlen(double k_, double B_, double n_, double dt_, double tol = TOL_DEFAULT) :
       k(k_), B(B_), n(n_), dt(dt_), p(dt_ > 0.0 ? B_ / (k_ * dt_) : 0.0),
       dtinv(dt_ > 0.0 ? 1.0 / dt_ : 0.0), weak_p((n_ == 3.0 && dt_ > 0.0) ? 0.9e8 * p : -1.0),
-      tol_d2((n_ == 3.0 && dt_ > 0.0) ? 0.2 * tol * p : -1.0),
+      tol_d2((n_ == 3.0 && dt_ > 0.0) ? tol * p / 3.0 : -1.0),
       p_fast((n_ == 3.0 && dt_ > 0.0) ? p : 1.0)
   {
   }
@@ -68,15 +69,18 @@ struct MaxwellGlen {
   // untouched, when that step is not accepted; the caller then calls
   // step_cold(). Error bound: for the cubic, g(w) = (2 w0 + w) d^2 exactly
   // at the iterate w = w0 + d, and g' >= p everywhere, so |w - w_root| <=
-  // |2 w0 + w| d^2 / p; with s = max(|w0|, |w|) >= max(|w0|, |d|/2),
-  // |2 w0 + w| <= 3 |w0| + |d| <= 5 s, so d^2 <= tol p / 5 puts the rate
-  // within tol s of the root: one comparison, whose threshold is a constant
-  // of the bond type, waits on the iterate (relative to |w| itself while
+  // |2 w0 + w| d^2 / p; with s = max(|w0|, |w|), |2 w0 + w| <= 3 s, so
+  // d^2 <= tol p / 3 puts the rate within tol s of the root: one comparison,
+  // whose threshold is a constant of the bond type, waits on the iterate (relative to |w| itself while
   // the rate keeps its sign; a rate that reverses is resolved to tol of its
   // previous size). Only while w0^2 <= 0.9e8 p (then w^2 < 1e8 p: the dashpot
   // takes at most 1 - 1e-8 of e, so dv stays between dv_old and delta, to
-  // within the tolerance of the rate, without a clamp); a weaker dashpot (3 w^2 >> p) or a larger change of the rate
-  // goes to step_cold().
+  // within the tolerance of the rate, without a clamp); a weaker dashpot
+  // (3 w^2 >> p) or a larger change of the rate goes to step_cold(). With
+  // tol = 1e-6 and the paper's sea ice (k = 1 GN/m, B = 19 MN s^(1/3) m^(-1/3),
+  // dt = 1.78e-4 s: p = 107) a bond is accepted while its spring stretches
+  // at less than p^1.5 sqrt(tol/3) = 0.64 m/s (d = that rate / g'(w0): the
+  // relative velocity of its atoms less the dashpot's creep rate).
 #if defined(__GNUC__)
   __attribute__((always_inline))
 #endif
