@@ -29,6 +29,7 @@ using State = FixIceBondState;
 BondIceBrittle::BondIceBrittle(LAMMPS *lmp) : IceBondBase(lmp), k(nullptr), b(nullptr), ft(nullptr), break_spring(0), tally_dt(-1.0)
 {
   style_name = "ice/brittle";
+  nvalues_needed = NVALUES_BRITTLE;    // r0 and status
   writedata = 1;
 }
 

@@ -25,7 +25,8 @@
 using namespace LAMMPS_NS;
 
 IceBondBase::IceBondBase(LAMMPS *lmp) :
-    Bond(lmp), state(nullptr), tally_energy(0), style_name("ice"), needs_ghost_velocity(false),
+    Bond(lmp), state(nullptr), tally_energy(0), style_name("ice"), nvalues_needed(NVALUES),
+    needs_ghost_velocity(false),
     laststep(-1), lastdt(0.0), handover_factor(FixIceBondState::HANDOVER_DEFAULT)
 {
 }
@@ -135,12 +136,21 @@ void IceBondBase::init_style()
 
   report_time_step();
 
+  // the per-bond state holds only what this style needs (a brittle lattice pays
+  // no memory for viscous values)
   if (modify->find_fix(STATE_FIX_ID) < 0)
-    modify->add_fix(fmt::format("{} all ice/bond/state {}", STATE_FIX_ID, NVALUES));
+    modify->add_fix(fmt::format("{} all ice/bond/state {}", STATE_FIX_ID, nvalues_needed));
   state = find_state(modify);
-  if (!state || state->nvalues < NVALUES)
+  if (!state)
     error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond state",
                style_name, STATE_FIX_ID);
+  if (state->nvalues < nvalues_needed)
+    error->all(FLERR,
+               "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
+               "created with {} by an earlier bond style of this input: switching from "
+               "ice/brittle to ice/viscoelastic between runs is not supported (write a "
+               "restart file and read it in a new input)",
+               style_name, nvalues_needed, STATE_FIX_ID, state->nvalues);
 
   // with contacts between fragments, broken bonds whose atoms separate are handed over
   state->handover = contact ? 1 : 0;

@@ -26,7 +26,10 @@ class IceBondBase : public Bond {
 
   // ID of the fix that holds the per-bond state of all IceLattice bond styles
   static constexpr const char *STATE_FIX_ID = "ICE_BOND_STATE";
-  static constexpr int NVALUES = 6;    // r0, status, delta_v, delta_v_old, rate_w, rate_w_old
+  // values per bond: r0 and status (ice/brittle), then delta_v, delta_v_old,
+  // rate_w, rate_w_old (ice/viscoelastic)
+  static constexpr int NVALUES_BRITTLE = 2;
+  static constexpr int NVALUES = 6;
 
   FixIceBondState *state;
   // the per-bond state fix of this LAMMPS instance, or nullptr before the first run
@@ -35,6 +38,7 @@ class IceBondBase : public Bond {
 
  protected:
   const char *style_name;    // for error messages
+  int nvalues_needed;        // values per bond this style keeps (NVALUES_BRITTLE or NVALUES)
   bool needs_ghost_velocity;    // set by the style's init_style() before calling ours
   bigint laststep;              // the step of the last force computation (-1: none yet)
   double lastdt;                // and the time step it advanced the state by

@@ -63,6 +63,9 @@ cases += [
     ("unknown bond_style keyword", BOND + "bond_style ice/brittle heal yes\n", ["ice/brittle", "unknown keyword 'heal'"]),
     ("break: neither total nor spring", BOND + "bond_style ice/brittle break force\n", ["ice/brittle", "break must be total or spring", "force"]),
     ("break is a keyword of ice/brittle only", BOND + "bond_style ice/viscoelastic break spring\n", ["ice/viscoelastic", "unknown keyword 'break'"]),
+    ("ice/brittle, then ice/viscoelastic in one input", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0 1e5\nrun 0\n"
+     + "bond_style ice/viscoelastic\nbond_coeff 1 1e9 1e7 3 1e5\nrun 0\n",
+     ["ice/viscoelastic needs 6 values per bond", "created with 2", "not supported"]),
     ("tol is a keyword of ice/viscoelastic only", BOND + "bond_style ice/brittle tol 1e-9\n", ["ice/brittle", "unknown keyword 'tol'", "allowed: break total|spring, handover F"]),
     ("viscoelastic tol out of range", BOND + "bond_style ice/viscoelastic tol 0.1\n", ["ice/viscoelastic", "tol must be between 1e-15 and 1e-3", "0.1"]),
     ("viscoelastic tol without a value", BOND + "bond_style ice/viscoelastic handover 2 tol\n", ["ice/viscoelastic", "keyword tol needs a value", "tol T, handover F"]),
