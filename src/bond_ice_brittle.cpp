@@ -158,25 +158,23 @@ template <int EVFLAG, int NEWTON_BOND, int DASHPOT, int TALLY> void BondIceBritt
 
     const double dr = r - r0[n];
 
-    // spring plus dashpot, tension positive; dr/dt = (x1 - x2).(v1 - v2) / r
+    // spring plus dashpot, tension positive; dr/dt = (x1 - x2).(v1 - v2) / r;
+    // fbreak: the force the breaking test compares with Ft (without the dashpot
+    // with break spring, b_break = 0)
     double fs = c.k * dr;
+    double fbreak = fs;
     double rdot = 0.0;
-    bool over = fs > c.ft;    // the breaking test, fs > Ft
     if (DASHPOT == DASHPOT_ALL || (DASHPOT == DASHPOT_SOME && c.b != 0.0)) {
       const double *const v1 = vv + 3 * i1;
       const double *const v2 = vv + 3 * i2;
       const XYPair dotxy = delxy * (load_xy(v1) - load_xy(v2));
-      const double rrdot = dotxy[0] + dotxy[1] + delz * (v1[2] - v2[2]);    // r dr/dt
-      rdot = rinv * rrdot;
+      rdot = rinv * (dotxy[0] + dotxy[1] + delz * (v1[2] - v2[2]));
       fs += c.b * rdot;
-      // the same test multiplied by r, so that it need not wait for the division
-      // 1/r: k dr r + b r dr/dt > Ft r (false at r = 0, as fs = -k r0 there);
-      // with break spring (b_break = 0) the spring's force alone is tested
-      over = c.k * dr * r + c.b_break * rrdot > c.ft * r;
+      fbreak += c.b_break * rdot;
     }
 
     bool intact = status[n] == State::INTACT;
-    if (intact && over) {
+    if (intact && fbreak > c.ft) {
       state->set(n, State::STATUS, State::BROKEN);
       intact = false;
       // the spring's energy in tension is released
