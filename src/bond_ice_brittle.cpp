@@ -153,8 +153,11 @@ template <int EVFLAG, int NEWTON_BOND, int DASHPOT, int TALLY> void BondIceBritt
     const double delx = delxy[0], dely = delxy[1];
     const double delz = x1[2] - x2[2];
     const XYPair sqxy = delxy * delxy;
-    const double r = sqrt(sqxy[0] + sqxy[1] + delz * delz);
-    const double rinv = (r > 0.0) ? 1.0 / r : 0.0;    // coincident nodes: no direction, no force
+    const double rsq = sqxy[0] + sqxy[1] + delz * delz;
+    const double r = sqrt(rsq);
+    // 1/r as r/r^2: the division runs beside the square root, not after it;
+    // coincident nodes (closer than 1e-150: 1/r^2 would overflow): no direction, no force
+    const double rinv = (rsq > 1e-300) ? r * (1.0 / rsq) : 0.0;
 
     const double dr = r - r0[n];
 

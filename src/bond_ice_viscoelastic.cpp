@@ -112,8 +112,11 @@ template <int EVFLAG, int NEWTON_BOND> void BondIceViscoelastic::eval(bool newst
     const double delx = x1[0] - x2[0];
     const double dely = x1[1] - x2[1];
     const double delz = x1[2] - x2[2];
-    const double r = sqrt(delx * delx + dely * dely + delz * delz);
-    const double rinv = (r > 0.0) ? 1.0 / r : 0.0;    // coincident nodes: no direction, no force
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double r = sqrt(rsq);
+    // 1/r as r/r^2: the division runs beside the square root, not after it;
+    // coincident nodes (closer than 1e-150: 1/r^2 would overflow): no direction, no force
+    const double rinv = (rsq > 1e-300) ? r * (1.0 / rsq) : 0.0;
     const double delta = r - r0[n];    // elongation: spring plus dashpot
     // [0] delta_v, [1] delta_v at the step's start, [2] rate, [3] the rate solved from
     double *const h = hot + State::NHOT * n;
