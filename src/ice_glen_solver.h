@@ -125,11 +125,8 @@ struct MaxwellGlen {
         // g(w1) = (2 w0 + w1) d^2, so the next Newton change would be
         // (2 w0 + w1) d^2 / g'(w1), with g'(w1) >= p: the iterate is accepted
         // when |2 w0 + w1| d^2 <= 1e-10 p |w1| (then that change is below
-        // 1e-10 |w1|), with no division and a short chain after w1
+        // 1e-10 |w1|)
         for (int iter = 0; iter < 6; iter++) {
-          // the reciprocal of g'(w0) needs the old rate only: in the first
-          // iteration it is computed while the bond length is still being
-          // found, so the elongation waits on a multiplication, not a division
           const double w2 = w * w;
           const double dginv = 1.0 / (3.0 * w2 + p);
           const double w1 = (2.0 * w2 * w + q) * dginv;
