@@ -71,9 +71,9 @@ struct MaxwellGlen {
   // at the iterate w = w0 + d, and g' >= p everywhere, so |w - w_root| <=
   // |2 w0 + w| d^2 / p; with s = max(|w0|, |w|), |2 w0 + w| <= 3 s, so
   // d^2 <= tol p / 3 puts the rate within tol s of the root: one comparison,
-  // whose threshold is a constant of the bond type, waits on the iterate (relative to |w| itself while
-  // the rate keeps its sign; a rate that reverses is resolved to tol of its
-  // previous size). Only while w0^2 <= 0.9e8 p (then w^2 < 1e8 p: the dashpot
+  // whose threshold is a constant of the bond type, waits on the iterate
+  // (relative to |w| itself while the rate keeps its sign; a rate that
+  // reverses is resolved to tol of its previous size). Only while w0^2 <= 0.9e8 p (then w^2 < 1e8 p: the dashpot
   // takes at most 1 - 1e-8 of e, so dv stays between dv_old and delta, to
   // within the tolerance of the rate, without a clamp); a weaker dashpot
   // (3 w^2 >> p) or a larger change of the rate goes to step_cold(). With
@@ -120,20 +120,14 @@ struct MaxwellGlen {
       double w = wguess;
       bool done = false;
       if (w != 0.0) {
-        // Newton from the previous step's rate. For the cubic the residual
-        // of an iterate w1 = w0 + d is exact and free of cancellation,
-        // g(w1) = (2 w0 + w1) d^2, so the next Newton change would be
-        // (2 w0 + w1) d^2 / g'(w1), with g'(w1) >= p: the iterate is accepted
-        // when |2 w0 + w1| d^2 <= 1e-10 p |w1| (then that change is below
-        // 1e-10 |w1|)
+        // Newton from the previous step's rate; accept an iterate once its
+        // residual shows that the next change would be below 1e-10 |w|:
+        // |g(w)| <= 1e-10 |w| g'(w) (no extra division)
         for (int iter = 0; iter < 6; iter++) {
           const double w2 = w * w;
-          const double dginv = 1.0 / (3.0 * w2 + p);
-          const double w1 = (2.0 * w2 * w + q) * dginv;
-          const double d = w1 - w;
-          const double conv = std::fabs(2.0 * w + w1) * d * d;
-          w = w1;
-          if (conv <= 1e-10 * p * std::fabs(w1)) {
+          w = (2.0 * w2 * w + q) / (3.0 * w2 + p);
+          const double wn2 = w * w;
+          if (std::fabs((wn2 + p) * w - q) <= 1e-10 * std::fabs(w) * (3.0 * wn2 + p)) {
             done = true;
             break;
           }
