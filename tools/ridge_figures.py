@@ -110,13 +110,36 @@ def layer_breaking(prefix):
     return (t[first[0]], nl[-1]) if len(first) else (None, 0.0)
 
 
+def layer_failure(prefix, t, fx, window=0.5):
+    """The failure of the consolidated layer: the `window` (s) in which most of its bonds
+    break (a crack through its 2 node rows takes at least 3). Returns (time of the first
+    bond broken in that window, bonds broken in it, peak Fx before it, lowest Fx in the
+    second after it, the time of that lowest Fx), or None without a .dat or a broken bond."""
+    if not os.path.exists(prefix + ".dat"):
+        return None
+    _, d = ave_time.read(prefix + ".dat")
+    td, nl = d[:, 1], d[:, 9]
+    j = np.searchsorted(td, td + window, side="right") - 1
+    rise = nl[j] - nl
+    i = int(np.argmax(rise))
+    if rise[i] <= 0:
+        return None
+    k = i + int(np.argmax(nl[i:] > nl[i]))
+    tf = td[k]
+    before = fx[t <= tf]
+    after = (t >= tf) & (t <= tf + 1.0)
+    m = int(np.argmin(np.where(after, fx, np.inf)))
+    return tf, rise[i], before.max(), fx[m], t[m]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ridge1")
     ap.add_argument("--ridge2")
     ap.add_argument("--outdir")
     ap.add_argument("--dt", type=float, default=2.14e-4, help="time step of the runs (s), for the frame times")
-    ap.add_argument("--times17", default="0.1,0.2,1.0")
+    ap.add_argument("--times17", default="0.1,0.2,1.0,layer",
+                    help="times of the Ridge 1 maps (s); 'layer': 0.5 s after the consolidated layer breaks")
     ap.add_argument("--times20", default="0.2,1.0,peak")
     ap.add_argument("--pmax", type=float, default=50.0)
     a = ap.parse_args()
@@ -126,6 +149,7 @@ def main():
     print("| run | peak horizontal force | extreme vertical force | horizontal force at 1 s | run time | broken bonds at the end |")
     print("| --- | --- | --- | --- | --- | --- |")
     made = []
+    notes = []
     for which, prefix in (("1", a.ridge1), ("2", a.ridge2)):
         if not prefix:
             continue
@@ -133,10 +157,23 @@ def main():
         t, fx, fy = read_forces(prefix)
         tpk = peak_table(f"Ridge {which} ({os.path.basename(prefix)})", prefix, t, fx, fy)
         times = a.times17 if which == "1" else a.times20
-        tl = [("peak: ", tpk) if w.strip() == "peak" else ("", float(w)) for w in times.split(",")]
+        lf = layer_failure(prefix, t, fx) if which == "1" else None
+        tl = []
+        for w in times.split(","):
+            w = w.strip()
+            if w == "peak":
+                tl.append(("peak: ", tpk))
+            elif w == "layer":
+                if lf:
+                    tl.append(("0.5 s after the layer breaks: ", lf[0] + 0.5))
+            else:
+                tl.append(("", float(w)))
         if which == "1":
             fig, ax = plt.subplots(figsize=(7, 3.6))
             force_plot(ax, t, fx, "horizontal force on the structure", "tab:red")
+            if lf:
+                ax.axvline(lf[0], color="k", ls="--", lw=0.8,
+                           label=f"the consolidated layer breaks ({lf[0]:.2f} s, {lf[1]:.0f} bonds)")
             ax.set_ylabel("horizontal force (MN/m)")
             ax.set_title("Ridge 1: horizontal force on the pier with cone (paper Fig 15)", fontsize=10)
             ax.legend(fontsize=8)
@@ -157,11 +194,16 @@ def main():
             fig.savefig(f16, dpi=110)
             plt.close(fig)
             f17 = os.path.join(outdir, "fig17_ridge1_pressure.png")
-            draw_maps(prefix, tl, t, fx, f17, "Ridge 1: node pressure (paper Fig 17)", a.pmax, a.dt)
-            made += [f15, f16, f17]
+            made += [f15, f16]
+            if draw_maps(prefix, tl, t, fx, f17, "Ridge 1: node pressure (paper Fig 17)", a.pmax, a.dt):
+                made.append(f17)
             if lb:
-                print(f"\nRidge 1: consolidated layer: first broken bond at "
-                      f"{'%.3f s' % lb[0] if lb[0] is not None else 'never'}, {lb[1]:.0f} broken at the end\n")
+                notes.append(f"Ridge 1: consolidated layer: first broken bond at "
+                             f"{'%.3f s' % lb[0] if lb[0] is not None else 'never'}, {lb[1]:.0f} broken at the end")
+            if lf:
+                notes.append(f"Ridge 1: the consolidated layer breaks at {lf[0]:.3f} s ({lf[1]:.1f} of its bonds within 0.5 s); "
+                             f"peak horizontal force before it {lf[2] / 1e6:.3f} MN/m; lowest in the second after it "
+                             f"{lf[3] / 1e6:.3f} MN/m at {lf[4]:.2f} s ({lf[3] / lf[2] - 1:+.0%})")
         else:
             fig, ax = plt.subplots(figsize=(7, 3.6))
             force_plot(ax, t, fx, "horizontal force", "tab:red")
@@ -174,20 +216,28 @@ def main():
             fig.savefig(f19, dpi=110)
             plt.close(fig)
             f20 = os.path.join(outdir, "fig20_ridge2_pressure.png")
-            draw_maps(prefix, tl, t, fx, f20, "Ridge 2: node pressure (paper Fig 20)", a.pmax, a.dt)
-            made += [f19, f20]
+            made.append(f19)
+            if draw_maps(prefix, tl, t, fx, f20, "Ridge 2: node pressure (paper Fig 20)", a.pmax, a.dt):
+                made.append(f20)
+    if notes:
+        print()
+        print("\n".join(notes))
+        print()
     for f in made:
         print("wrote", f)
 
 
 def draw_maps(prefix, times, t, fx, out, title, pmax, dt):
+    if not os.path.exists(prefix + ".dump"):
+        print(f"no {prefix}.dump (a run with -var dumpdt 0): no pressure maps")
+        return False
     frames = read_dump(prefix + ".dump")
     geom = read_geom(prefix)
     if not frames:
         raise SystemExit(f"{prefix}.dump: no frames")
     # the dump starts at t = 0 (step 0 of the impact stage): time = step * dt
     tframe = np.array([s for s, _ in frames], dtype=float) * dt
-    fig, axs = plt.subplots(len(times), 1, figsize=(7.5, 2.7 * len(times)), squeeze=False)
+    fig, axs = plt.subplots(len(times), 1, figsize=(7.5, 3.9 * len(times)), squeeze=False)
     xs = np.concatenate([f["x"] for _, f in frames])
     ys = np.concatenate([f["y"] for _, f in frames])
     xlo = np.percentile(xs, 0.05) - 1.0
@@ -218,6 +268,7 @@ def draw_maps(prefix, times, t, fx, out, title, pmax, dt):
     fig.suptitle(title, fontsize=10)
     fig.savefig(out, dpi=110)
     plt.close(fig)
+    return True
 
 
 if __name__ == "__main__":

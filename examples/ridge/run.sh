@@ -13,7 +13,7 @@ set -e
 cd "$(dirname "$0")"
 LMP=${LMP:-../../build/lmp_ice}
 PYTHON=${PYTHON:-/usr/bin/python3}
-TEND=${TEND:-10.0}
+TEND=${TEND:-12.0}
 RUN=${RUN:-yes}
 now() { date +%s.%N; }
 since() { echo "$1 $(now)" | awk '{printf "%.1f", $2 - $1}'; }
