@@ -110,11 +110,12 @@ def layer_breaking(prefix):
     return (t[first[0]], nl[-1]) if len(first) else (None, 0.0)
 
 
-def layer_failure(prefix, t, fx, window=0.5):
+def layer_failure(prefix, t, fx, window=0.5, min_bonds=3.0):
     """The failure of the consolidated layer: the `window` (s) in which most of its bonds
-    break (a crack through its 2 node rows takes at least 3). Returns (time of the first
-    bond broken in that window, bonds broken in it, peak Fx before it, lowest Fx in the
-    second after it, the time of that lowest Fx), or None without a .dat or a broken bond."""
+    break, if at least `min_bonds` do (a crack through its 2 node rows takes at least 3).
+    Returns (time of the first bond broken in that window, bonds broken in it, peak Fx
+    before it, lowest Fx in the second after it, the time of that lowest Fx), or None
+    without a .dat or without such a window (then the largest number is printed)."""
     if not os.path.exists(prefix + ".dat"):
         return None
     _, d = ave_time.read(prefix + ".dat")
@@ -122,7 +123,9 @@ def layer_failure(prefix, t, fx, window=0.5):
     j = np.searchsorted(td, td + window, side="right") - 1
     rise = nl[j] - nl
     i = int(np.argmax(rise))
-    if rise[i] <= 0:
+    if rise[i] < min_bonds:
+        print(f"{prefix}: the consolidated layer does not break: at most {rise[i]:.1f} of its bonds "
+              f"within {window} s ({nl[-1]:.1f} at the end)")
         return None
     k = i + int(np.argmax(nl[i:] > nl[i]))
     tf = td[k]
