@@ -9,8 +9,9 @@ Reads what examples/ridge/in.ridge1 and in.ridge2 write, for a run with output p
   P.dump    dump custom: id type x y pressure broken-bonds-per-node (pressure maps)
   P.geom    the structure's segments x1 y1 x2 y2 (drawn on the maps)
 
-  --ridge1 P    Fig 15 (horizontal force vs time), Fig 16 (vertical force vs time) and
-                Fig 17 (pressure maps at --times17, default 0.1, 0.2 and 1 s)
+  --ridge1 P    Fig 15 (horizontal force vs time, with the time the consolidated layer
+                breaks), Fig 16 (vertical force vs time) and Fig 17 (pressure maps at
+                --times17, default 0.1, 0.2 and 1 s and 0.5 s after the layer breaks)
   --ridge2 P    Fig 19 (horizontal and vertical force vs time) and Fig 20 (pressure maps at
                 --times20, default 0.2 s, 1 s and the time of the peak horizontal force)
   --outdir D    where the PNG files go (default: the folder of P): fig15_ridge1_fx.png,
@@ -22,7 +23,10 @@ The pressure of a node is the mean normal stress -(sxx + syy)/2 of compute stres
 and bond terms) over the node's area, compression positive; nodes next to a broken bond are
 drawn with a black dot. The map frame used for a time is the dump frame nearest to it.
 A Markdown table of the peaks is printed (peak horizontal force and its time, extreme
-vertical force, force at 1 s, broken bonds at the end).
+vertical force, force at 1 s, broken bonds at the end), and for Ridge 1 the failure of the
+consolidated layer: the 0.5 s in which most of its bonds break (at least 3, a crack through
+its 2 node rows; P.dat's layer column), the peak force before it and the lowest force in
+the second after it. Without P.dump (-var dumpdt 0) the maps are left out.
 
 Usage (Debian's python3, numpy and matplotlib):
   /usr/bin/python3 tools/ridge_figures.py --ridge1 examples/ridge/ridge1 --ridge2 examples/ridge/ridge2
