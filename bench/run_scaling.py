@@ -22,7 +22,9 @@ One invocation measures, each case interleaved with its baseline and repeated
  2. memory: max RSS (/usr/bin/time) of each style at the largest size minus that of a
     10 x 10 run of the same style, per node; and LAMMPS's "Per MPI rank memory" / node.
  3. parallel efficiency at the largest size: 1 against 2 MPI ranks
-    (mpirun --allow-run-as-root -np 2), T1 / (2 T2) of the loop time.
+    (mpirun --allow-run-as-root -np 2), T1 / (2 T2) of the loop time; and the machine's
+    ceiling for it: two independent 1-rank runs at once (no communication), T1 / T1(two
+    at once) (the slower of the two), and the efficiency divided by that ceiling.
  4. LAMMPS 4 Feb 2025 (tools/build-lammps2025.sh; BPM package): bond_style bpm/spring
     (smooth yes, its default, and smooth no) against harmonic in that binary, both with
     newton bond off (bpm/spring requires it), and ice/brittle loaded as a plugin
@@ -53,6 +55,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -267,22 +270,32 @@ def main():
         pstyles = [s for s in STYLES if s[0] in ("harmonic", "ice/brittle b=0", "ice/brittle b=2.8e4", "ice/viscoelastic")]
         for rep in range(args.repeats):
             for label, v in (pstyles if rep % 2 == 0 else pstyles[::-1]):
-                for np_ in ((1, 2) if rep % 2 == 0 else (2, 1)):
-                    r = B.bond(label, v, nx, ny, steps_for(nx, ny), np_=np_, tag="parallel")
+                for np_ in ((1, 2, "pair") if rep % 2 == 0 else ("pair", 2, 1)):
+                    if np_ == "pair":
+                        # the machine's ceiling: two independent 1-rank runs at once (no
+                        # communication at all; what the shared caches and memory allow)
+                        with ThreadPoolExecutor(max_workers=2) as ex:
+                            two = list(ex.map(lambda _: B.bond(label, v, nx, ny, steps_for(nx, ny), tag="pair"), (0, 1)))
+                        r = dict(two[0], loop=max(x["loop"] for x in two))
+                    else:
+                        r = B.bond(label, v, nx, ny, steps_for(nx, ny), np_=np_, tag="parallel")
                     par.setdefault((label, np_), []).append(r)
-                    print("#   rep %d np %d %-20s loop %.3f s, bond %.3f s" % (rep + 1, np_, label, r["loop"], r["sec"].get("Bond", 0)), flush=True)
+                    print("#   rep %d np %s %-20s loop %.3f s, bond %.3f s" % (rep + 1, np_, label, r["loop"], r["sec"].get("Bond", 0)), flush=True)
         p("")
         p("### 3. Parallel efficiency, %d nodes, 1 vs 2 MPI ranks (target >= 85 %%)" % (nx * ny))
         p("")
-        p("| style | loop 1 rank (s) min (median) | loop 2 ranks (s) min (median) | efficiency T1/(2 T2) min-based (median-based) | Bond section efficiency | max RSS per rank, 2 ranks (MB) |")
-        p("| --- | --- | --- | --- | --- | --- |")
+        p("| style | loop 1 rank (s) min (median) | loop 2 ranks (s) min (median) | efficiency T1/(2 T2) min-based (median-based) | Bond section efficiency | two 1-rank runs at once: loop (s) min (median) | ceiling T1/T1(two at once) min (median) | efficiency / ceiling min (median) | max RSS per rank, 2 ranks (MB) |")
+        p("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
         for label, _ in pstyles:
-            a, b = par[(label, 1)], par[(label, 2)]
-            t1, t2 = mm([r["loop"] for r in a]), mm([r["loop"] for r in b])
+            a, b, c = par[(label, 1)], par[(label, 2)], par[(label, "pair")]
+            t1, t2, tc = mm([r["loop"] for r in a]), mm([r["loop"] for r in b]), mm([r["loop"] for r in c])
             b1, b2 = mm([r["sec"]["Bond"] for r in a]), mm([r["sec"]["Bond"] for r in b])
-            p("| %s | %.3f (%.3f) | %.3f (%.3f) | %.1f %% (%.1f %%) | %.1f %% | %.0f |" % (
-                label, t1[0], t1[1], t2[0], t2[1], 100 * t1[0] / (2 * t2[0]), 100 * t1[1] / (2 * t2[1]),
-                100 * b1[0] / (2 * b2[0]), min(r["rss_kb"] for r in b) / 1024))
+            e, em = t1[0] / (2 * t2[0]), t1[1] / (2 * t2[1])
+            cl, clm = t1[0] / tc[0], t1[1] / tc[1]
+            p("| %s | %.3f (%.3f) | %.3f (%.3f) | %.1f %% (%.1f %%) | %.1f %% | %.3f (%.3f) | %.1f %% (%.1f %%) | %.1f %% (%.1f %%) | %.0f |" % (
+                label, t1[0], t1[1], t2[0], t2[1], 100 * e, 100 * em,
+                100 * b1[0] / (2 * b2[0]), tc[0], tc[1], 100 * cl, 100 * clm, 100 * e / cl, 100 * em / clm,
+                min(r["rss_kb"] for r in b) / 1024))
 
     # 4. LAMMPS 2025: bpm/spring
     if "bpm" in parts and args.lammps2025:

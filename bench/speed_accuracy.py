@@ -169,6 +169,8 @@ def run_one(lmp, work, s, seed):
            "-var", "dt", "%.10g" % s["dt"], "-var", "v", "%g" % s["v"], "-var", "dmax", "%g" % DMAX,
            "-var", "kwall", "%g" % s["kwall"], "-var", "seed", str(seed),
            "-var", "outevery", str(s["outevery"]), "-var", "out", dat]
+    for k, v in s.get("extra", {}).items():   # further -var options of the deck (bench/inertia.py: ramp)
+        cmd += ["-var", k, str(v)]
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, cwd=os.path.join(work, "runs"), stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, universal_newlines=True)
