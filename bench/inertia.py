@@ -16,11 +16,13 @@ after the other, and prints, over the seeds:
 
   /usr/bin/python3 bench/inertia.py                       # 400 seeds, 2 runs at once: 13.5 min on 2 cores
   /usr/bin/python3 bench/inertia.py --ramp 0.1 --seeds 200   # the drive ramped up over 0.1 s
+  /usr/bin/python3 bench/inertia.py --v 0.055 --seeds 200    # 0.055 against 0.0275 m/s
   /usr/bin/python3 bench/inertia.py --seeds 20 --jobs 1   # fewer
   /usr/bin/python3 bench/inertia.py --no-run              # the table from <work>/runs.json
 
 Options: --lmp (default build/lmp_ice), --work (default bench/work-inertia), --sigt (Pa),
---ramp (s: the drive's velocity ramp, default 0), --b (N s/m: the dashpot, default 2.8e4),
+--v (m/s: the faster velocity, default 0.11; the other is v/2), --ramp (s: the drive's
+velocity ramp, default 0), --b (N s/m: the dashpot, default 2.8e4),
 --dmax (m, default 0.15: every peak of the 0.4 MPa sheet is before 0.15 m), --first
 (the first seed, default 1). The runs are kept in <work>/runs.json; a run already there
 is not repeated.
@@ -36,6 +38,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import speed_accuracy as sa  # noqa: E402
+
 
 def paired(runs, seeds, field, V_REF, V_HALF):
     """mean at each velocity, relative change of the mean and its standard error."""
