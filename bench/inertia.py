@@ -40,6 +40,11 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import speed_accuracy as sa  # noqa: E402
 
 
+def run_key(seed, v, sigt, dmax, ramp, b):
+    """how runs.json tells runs apart (dmax, ramp of runs stored without them: 0.2, 0)"""
+    return (seed, v, sigt, dmax, ramp, b)
+
+
 def paired(runs, seeds, field, V_REF, V_HALF):
     """mean at each velocity, relative change of the mean and its standard error."""
     a = [runs[(s, V_REF)][field] for s in seeds]
@@ -73,9 +78,9 @@ def main():
     done = {}
     if os.path.exists(store):
         for r in json.load(open(store)):
-            done[(r["seed"], r["v"], r["sigt"], r.get("dmax", 0.2), r.get("ramp", 0.0), r["b"])] = r
+            done[run_key(r["seed"], r["v"], r["sigt"], r.get("dmax", 0.2), r.get("ramp", 0.0), r["b"])] = r
     seeds = list(range(a.first, a.first + a.seeds))
-    todo = [(s, v) for s in seeds for v in (V_REF, V_HALF) if (s, v, a.sigt, a.dmax, a.ramp, a.b) not in done]
+    todo = [(s, v) for s in seeds for v in (V_REF, V_HALF) if run_key(s, v, a.sigt, a.dmax, a.ramp, a.b) not in done]
     if todo and not a.no_run:
         print(f"inertia.py: {len(todo)} runs ({a.jobs} at once), lmp {a.lmp}", flush=True)
 
@@ -92,12 +97,11 @@ def main():
                 if r["failed"]:
                     sys.exit(f"inertia.py: run {r['key']} failed: {r['error']}")
                 r.pop("curve", None)
-                done[(r["seed"], r["v"], r["sigt"], r["dmax"], r["ramp"], r["b"])] = r
+                done[run_key(r["seed"], r["v"], r["sigt"], r["dmax"], r["ramp"], r["b"])] = r
                 if (k + 1) % 20 == 0 or k + 1 == len(todo):
                     json.dump(list(done.values()), open(store, "w"))
                     print(f"  {k + 1} of {len(todo)} runs", flush=True)
-    runs = {(s, v): r for (s, v, sg, dm, rp, b), r in done.items()
-            if sg == a.sigt and dm == a.dmax and rp == a.ramp and b == a.b}
+    runs = {(k[0], k[1]): r for k, r in done.items() if k[2:] == (a.sigt, a.dmax, a.ramp, a.b)}
     seeds = [s for s in seeds if (s, V_REF) in runs and (s, V_HALF) in runs]
     if len(seeds) < 2:
         sys.exit("inertia.py: fewer than 2 seeds with both runs")
