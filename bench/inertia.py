@@ -24,8 +24,8 @@ Options: --lmp (default build/lmp_ice), --work (default bench/work-inertia), --s
 --v (m/s: the faster velocity, default 0.11; the other is v/2), --ramp (s: the drive's
 velocity ramp, default 0), --b (N s/m: the dashpot, default 2.8e4),
 --dmax (m, default 0.15: every peak of the 0.4 MPa sheet is before 0.15 m), --first
-(the first seed, default 1). The runs are kept in <work>/runs.json; a run already there
-is not repeated.
+(the first seed, default 1), --jitter (l: the lattice irregularity, default the deck's
+0.15). The runs are kept in <work>/runs.json; a run already there is not repeated.
 """
 
 import argparse
@@ -40,9 +40,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import speed_accuracy as sa  # noqa: E402
 
 
-def run_key(seed, v, sigt, dmax, ramp, b):
-    """how runs.json tells runs apart (dmax, ramp of runs stored without them: 0.2, 0)"""
-    return (seed, v, sigt, dmax, ramp, b)
+def run_key(seed, v, sigt, dmax, ramp, b, jitter=0.15):
+    """how runs.json tells runs apart (dmax, ramp, jitter of runs stored without them: 0.2, 0, 0.15)"""
+    return (seed, v, sigt, dmax, ramp, b, jitter)
 
 
 def paired(runs, seeds, field, V_REF, V_HALF):
@@ -69,6 +69,7 @@ def main():
     ap.add_argument("--v", type=float, default=sa.V_PAPER,
                     help="the faster velocity (m/s; default the paper's 0.11); the other is half of it")
     ap.add_argument("--b", type=float, default=sa.B_PAPER, help="dashpot constant (N s/m; default the paper's 2.8e4)")
+    ap.add_argument("--jitter", type=float, default=0.15, help="lattice irregularity (l; default the deck's 0.15)")
     ap.add_argument("--no-run", action="store_true")
     a = ap.parse_args()
     V_REF, V_HALF = a.v, a.v / 2.0
@@ -78,9 +79,9 @@ def main():
     done = {}
     if os.path.exists(store):
         for r in json.load(open(store)):
-            done[run_key(r["seed"], r["v"], r["sigt"], r.get("dmax", 0.2), r.get("ramp", 0.0), r["b"])] = r
+            done[run_key(r["seed"], r["v"], r["sigt"], r.get("dmax", 0.2), r.get("ramp", 0.0), r["b"], r.get("jitter", 0.15))] = r
     seeds = list(range(a.first, a.first + a.seeds))
-    todo = [(s, v) for s in seeds for v in (V_REF, V_HALF) if run_key(s, v, a.sigt, a.dmax, a.ramp, a.b) not in done]
+    todo = [(s, v) for s in seeds for v in (V_REF, V_HALF) if run_key(s, v, a.sigt, a.dmax, a.ramp, a.b, a.jitter) not in done]
     if todo and not a.no_run:
         print(f"inertia.py: {len(todo)} runs ({a.jobs} at once), lmp {a.lmp}", flush=True)
 
@@ -88,25 +89,27 @@ def main():
             s, v = sv
             st = sa.setting(v=v, sigt=a.sigt, b=a.b)
             if a.ramp > 0:
-                st["extra"] = {"ramp": a.ramp}
+                st.setdefault("extra", {})["ramp"] = a.ramp
+            if a.jitter != 0.15:
+                st.setdefault("extra", {})["jitter"] = a.jitter
             r = sa.run_one(a.lmp, a.work, st, s)
-            r["dmax"], r["ramp"] = a.dmax, a.ramp
+            r["dmax"], r["ramp"], r["jitter"] = a.dmax, a.ramp, a.jitter
             return r
         with ThreadPoolExecutor(max_workers=a.jobs) as ex:
             for k, r in enumerate(ex.map(one, todo)):
                 if r["failed"]:
                     sys.exit(f"inertia.py: run {r['key']} failed: {r['error']}")
                 r.pop("curve", None)
-                done[run_key(r["seed"], r["v"], r["sigt"], r["dmax"], r["ramp"], r["b"])] = r
+                done[run_key(r["seed"], r["v"], r["sigt"], r["dmax"], r["ramp"], r["b"], r["jitter"])] = r
                 if (k + 1) % 20 == 0 or k + 1 == len(todo):
                     json.dump(list(done.values()), open(store, "w"))
                     print(f"  {k + 1} of {len(todo)} runs", flush=True)
-    runs = {(k[0], k[1]): r for k, r in done.items() if k[2:] == (a.sigt, a.dmax, a.ramp, a.b)}
+    runs = {(k[0], k[1]): r for k, r in done.items() if k[2:] == (a.sigt, a.dmax, a.ramp, a.b, a.jitter)}
     seeds = [s for s in seeds if (s, V_REF) in runs and (s, V_HALF) in runs]
     if len(seeds) < 2:
         sys.exit("inertia.py: fewer than 2 seeds with both runs")
     print(f"\nBrittle indentation, sigma_t = {a.sigt / 1e6:g} MPa, v = {V_REF:g} and {V_HALF:g} m/s, "
-          f"b {a.b:g} N s/m, ramp {a.ramp:g} s, seeds {seeds[0]}-{seeds[-1]} ({len(seeds)}), lmp {a.lmp}\n")
+          f"b {a.b:g} N s/m, ramp {a.ramp:g} s, jitter {a.jitter:g} l, seeds {seeds[0]}-{seeds[-1]} ({len(seeds)}), lmp {a.lmp}\n")
     print(f"| seeds | mean peak at {V_REF:g} m/s (MPa) | at {V_HALF:g} m/s | change of the mean | s.e. | 95 % interval | displacement at the peak: change (s.e.) |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     ns = sorted({n for n in (10, 25, 50, 100, 150, 200, 300, 400) if n < len(seeds)} | {len(seeds)})

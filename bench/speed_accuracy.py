@@ -112,6 +112,10 @@ def key(s, seed):
     st = "" if s["sigt"] == SIGT else "_sigt%.6g" % s["sigt"]
     if s.get("dtfactor", 1.0) != 1.0:
         st += "_dtx%.8g" % s["dtfactor"]
+    if "dmax" in s:                            # a run length of its own (bench/strength_scaling.py)
+        st += "_dmax%g" % s["dmax"]
+    for k, v in sorted(s.get("extra", {}).items()):   # further -var options: part of the name
+        st += "_%s%s" % (k, v)
     return "l%g_dtr%.4g_v%g_b%g_kw%g%s_seed%d" % (s["l"], s["dtr"], s["v"], s["b"], s["kwall"], st, seed)
 
 
@@ -166,10 +170,10 @@ def run_one(lmp, work, s, seed):
     cmd = [lmp, "-in", DECK, "-log", log, "-screen", "none", "-nocite",
            "-var", "material", material_file(work, s["b"]), "-var", "sigt", "%.8g" % s["sigt"],
            "-var", "l", "%g" % s["l"], "-var", "nx", str(s["nx"]), "-var", "ny", str(s["ny"]),
-           "-var", "dt", "%.10g" % s["dt"], "-var", "v", "%g" % s["v"], "-var", "dmax", "%g" % DMAX,
+           "-var", "dt", "%.10g" % s["dt"], "-var", "v", "%g" % s["v"], "-var", "dmax", "%g" % s.get("dmax", DMAX),
            "-var", "kwall", "%g" % s["kwall"], "-var", "seed", str(seed),
            "-var", "outevery", str(s["outevery"]), "-var", "out", dat]
-    for k, v in s.get("extra", {}).items():   # further -var options of the deck (bench/inertia.py: ramp)
+    for k, v in s.get("extra", {}).items():   # further -var options of the deck (bench/inertia.py: ramp, jitter)
         cmd += ["-var", k, str(v)]
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, cwd=os.path.join(work, "runs"), stdout=subprocess.PIPE,
