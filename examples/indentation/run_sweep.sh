@@ -10,6 +10,7 @@
 #   BH=0 sh run_sweep.sh                              (no dashpot: b = 0)
 #   BREAK=spring sh run_sweep.sh                      (the spring's force alone breaks a bond)
 #   SIGTS="0.4" V=0.055 TAG=half sh run_sweep.sh      (half the velocity)
+#   JITTER=0.2 SEEDS="1 2 3 4 5 6 7 8" sh run_sweep.sh (a more irregular lattice)
 #   LMP="mpirun -np 2 ../../build/lmp_ice" sh run_sweep.sh
 #
 # Settings (environment):
@@ -19,6 +20,8 @@
 #   V      ice velocity, m/s                 (default 0.11, the paper's)
 #   RAMP   velocity ramp-up time, s          (default 0)
 #   W      indentor width, m                 (default 6, the paper's)
+#   JITTER lattice irregularity, l            (default 0.15, the deck's; 0.2: see
+#          doc/validation.md, "Why the peak grows less than the strength")
 #   BH     dashpot constant b per metre of thickness, N s/m (default: that of
 #          MATERIAL, 28e3); when set, a temporary copy of MATERIAL with ice_bh = BH
 #          is used (and removed at the end)
@@ -44,6 +47,7 @@ DMAX=${DMAX:-0.3}
 V=${V:-0.11}
 RAMP=${RAMP:-0}
 W=${W:-6.0}
+JITTER=${JITTER:-0.15}
 MATERIAL=${MATERIAL:-../../potentials/sea_ice.brittle}
 FIGS=${FIGS:-yes}
 if [ -n "$BH" ]; then
@@ -58,11 +62,12 @@ if [ -n "$BH" ]; then
 fi
 BREAK=${BREAK:-total}
 [ "$BREAK" = total ] || TAG=${TAG:-brittle_break$BREAK}
+[ "$JITTER" = 0.15 ] || TAG=${TAG:-brittle_jitter$JITTER}
 TAG=${TAG:-brittle}
 
 nrun=0
 for s in $SIGTS; do for seed in $SEEDS; do nrun=$((nrun + 1)); done; done
-echo "ICELATTICE indentation sweep $TAG: $nrun runs, sigma_t = $SIGTS MPa, seeds $SEEDS, v = $V m/s, w = $W m, dmax = $DMAX m, break $BREAK, material $MATERIAL"
+echo "ICELATTICE indentation sweep $TAG: $nrun runs, sigma_t = $SIGTS MPa, seeds $SEEDS, v = $V m/s, w = $W m, jitter $JITTER l, dmax = $DMAX m, break $BREAK, material $MATERIAL"
 
 if [ "${RUN:-yes}" != no ]; then
     t0=$(date +%s.%N)
@@ -75,7 +80,7 @@ if [ "${RUN:-yes}" != no ]; then
             ts=$(date +%s.%N)
             $LMP -in in.indentation -log "log.$name" -screen none \
                 -var material "$MATERIAL" -var sigt "${s}e6" -var seed "$seed" \
-                -var v "$V" -var ramp "$RAMP" -var w "$W" -var dmax "$DMAX" -var breakon "$BREAK" \
+                -var v "$V" -var ramp "$RAMP" -var w "$W" -var dmax "$DMAX" -var breakon "$BREAK" -var jitter "$JITTER" \
                 -var out "$name.dat"
             te=$(date +%s.%N)
             line=$(grep "^ICELATTICE indentation: peak" "log.$name" || true)
