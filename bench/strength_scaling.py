@@ -139,8 +139,7 @@ def part_similarity(a):
     print(f"\n## Similarity: is (lambda sigma_t, lambda v) = lambda x (sigma_t, v)?  "
           f"(jitter {JITTER_DECK} l, b {sa.B_PAPER:g} N s/m, seeds {seeds[0]}-{seeds[-1]}, {len(seeds)})\n")
     print("Before the first broken bond (stress curves, every sample up to the last one with no broken bond in either run):\n")
-    print("| pair | lambda | first break at t (s) | stress then (MPa) | largest difference / stress then: median (max) |")
-    print("| --- | --- | --- | --- | --- |")
+    header("pair", "lambda", "first break at t (s)", "stress then (MPa)", "largest difference / stress then: median (max)")
     for i in range(len(chain) - 1):
         lam = chain[i + 1]["sigt"] / chain[i]["sigt"]
         c = [first_break_check(a, sd, x, y, lam) for sd, x, y in zip(seeds, rr[i], rr[i + 1])]
@@ -150,16 +149,14 @@ def part_similarity(a):
                   f"{max(x[1] for x in c):.3f} | {min(x[2] for x in c) / 1e6:.2f} .. {max(x[2] for x in c) / 1e6:.2f} | "
                   f"{statistics.median(x[0] for x in c):.1e} ({max(x[0] for x in c):.1e}) |")
     print("\nThe peaks (mean over the seeds; peak / sigma_t is the same for all rows of one v / sigma_t if the law holds):\n")
-    print("| sigma_t, v | v / sigma_t (m/s per MPa) | mean peak (MPa) | peak / sigma_t | mean d at peak (m) | d / sigma_t (m per MPa) |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    header("sigma_t, v", "v / sigma_t (m/s per MPa)", "mean peak (MPa)", "peak / sigma_t", "mean d at peak (m)", "d / sigma_t (m per MPa)")
     for s, runs in list(zip(chain, rr)) + [(C, rc)]:
         mp = statistics.mean(r["peak"] for r in runs) / 1e6
         md = statistics.mean(r["dpeak"] for r in runs)
         print(f"| {label(s)} | {s['v'] / (s['sigt'] / 1e6):.4g} | {mp:.4f} | {mp / (s['sigt'] / 1e6):.3f} | "
               f"{md:.4f} | {md / (s['sigt'] / 1e6):.4f} |")
     print("\nPaired changes (per seed, over the mean of the first; +- standard error):\n")
-    print("| comparison | peak | displacement at the peak |")
-    print("| --- | --- | --- |")
+    header("comparison", "peak", "displacement at the peak")
     for i in range(len(chain) - 1):
         lam = chain[i + 1]["sigt"] / chain[i]["sigt"]
         d, se = paired_change([r["peak"] for r in rr[i]], [r["peak"] / lam for r in rr[i + 1]])
@@ -180,6 +177,12 @@ def part_similarity(a):
     mb = statistics.mean(r["peak"] for r in rr[ib])
     print(f"\ndoubling sigma_t at {C['v']:g} m/s multiplies the mean peak by {mb / mc:.4f} = 2 x "
           f"{ma / mc:.4f} (halving v) x {mb / 2 / ma:.4f} (what is not similar)")
+
+
+def header(*cols):
+    """a Markdown table's header and separator lines."""
+    print("| " + " | ".join(cols) + " |")
+    print("|" + " --- |" * len(cols))
 
 
 def label(s):
