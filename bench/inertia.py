@@ -88,6 +88,7 @@ def main():
         def one(sv):
             s, v = sv
             st = sa.setting(v=v, sigt=a.sigt, b=a.b)
+            st["dmax"] = a.dmax              # part of the run's file name
             if a.ramp > 0:
                 st.setdefault("extra", {})["ramp"] = a.ramp
             if a.jitter != 0.15:

@@ -29,7 +29,8 @@
 #          spring plus the dashpot (default, the paper's "normal force") or the
 #          spring alone (bond_style keyword break)
 #   MATERIAL  (default ../../potentials/sea_ice.brittle; sigma_t is set by SIGTS)
-#   TAG    prefix of the output files       (default brittle, or brittle_bh<BH>)
+#   TAG    prefix of the output files       (default brittle, with _bh<BH>, _break<BREAK>
+#          and _jitter<JITTER> for each setting that differs from the deck's)
 #   FIGS   yes/no: make Figs 9 and 10       (default yes)
 #   RUN    yes/no: no = make the figures from the data files already there
 #
@@ -58,12 +59,14 @@ if [ -n "$BH" ]; then
     grep -q "^variable ice_bh   equal $BH " "$mat" || { echo "run_sweep.sh: no ice_bh line in $MATERIAL" >&2; exit 1; }
     echo "ICELATTICE indentation sweep: b = $BH N s/m per m of thickness (copy of $MATERIAL in $mat)"
     MATERIAL=$mat
-    TAG=${TAG:-brittle_bh$BH}
 fi
 BREAK=${BREAK:-total}
-[ "$BREAK" = total ] || TAG=${TAG:-brittle_break$BREAK}
-[ "$JITTER" = 0.15 ] || TAG=${TAG:-brittle_jitter$JITTER}
-TAG=${TAG:-brittle}
+# the default tag names every setting that differs from the deck's
+tag=brittle
+[ -n "$BH" ] && tag=${tag}_bh$BH
+[ "$BREAK" = total ] || tag=${tag}_break$BREAK
+[ "$JITTER" = 0.15 ] || tag=${tag}_jitter$JITTER
+TAG=${TAG:-$tag}
 
 nrun=0
 for s in $SIGTS; do for seed in $SEEDS; do nrun=$((nrun + 1)); done; done
