@@ -40,7 +40,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import speed_accuracy as sa  # noqa: E402
 
 
-def run_key(seed, v, sigt, dmax, ramp, b, jitter=0.15):
+def run_key(seed, v, sigt, dmax, ramp, b, jitter=sa.JITTER_DECK):
     """how runs.json tells runs apart (dmax, ramp, jitter of runs stored without them: 0.2, 0, 0.15)"""
     return (seed, v, sigt, dmax, ramp, b, jitter)
 
@@ -69,17 +69,16 @@ def main():
     ap.add_argument("--v", type=float, default=sa.V_PAPER,
                     help="the faster velocity (m/s; default the paper's 0.11); the other is half of it")
     ap.add_argument("--b", type=float, default=sa.B_PAPER, help="dashpot constant (N s/m; default the paper's 2.8e4)")
-    ap.add_argument("--jitter", type=float, default=0.15, help="lattice irregularity (l; default the deck's 0.15)")
+    ap.add_argument("--jitter", type=float, default=sa.JITTER_DECK, help="lattice irregularity (l; default the deck's 0.15)")
     ap.add_argument("--no-run", action="store_true")
     a = ap.parse_args()
     V_REF, V_HALF = a.v, a.v / 2.0
-    sa.DMAX = a.dmax
     os.makedirs(os.path.join(a.work, "runs"), exist_ok=True)
     store = os.path.join(a.work, "runs.json")
     done = {}
     if os.path.exists(store):
         for r in json.load(open(store)):
-            done[run_key(r["seed"], r["v"], r["sigt"], r.get("dmax", 0.2), r.get("ramp", 0.0), r["b"], r.get("jitter", 0.15))] = r
+            done[run_key(r["seed"], r["v"], r["sigt"], r.get("dmax", 0.2), r.get("ramp", 0.0), r["b"], r.get("jitter", sa.JITTER_DECK))] = r
     seeds = list(range(a.first, a.first + a.seeds))
     todo = [(s, v) for s in seeds for v in (V_REF, V_HALF) if run_key(s, v, a.sigt, a.dmax, a.ramp, a.b, a.jitter) not in done]
     if todo and not a.no_run:
@@ -91,7 +90,7 @@ def main():
             st["dmax"] = a.dmax              # part of the run's file name
             if a.ramp > 0:
                 st.setdefault("extra", {})["ramp"] = a.ramp
-            if a.jitter != 0.15:
+            if a.jitter != sa.JITTER_DECK:
                 st.setdefault("extra", {})["jitter"] = a.jitter
             r = sa.run_one(a.lmp, a.work, st, s)
             r["dmax"], r["ramp"], r["jitter"] = a.dmax, a.ramp, a.jitter

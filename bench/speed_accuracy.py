@@ -78,6 +78,7 @@ B_PAPER = 2.8e4
 B_CRIT = 2.0 * math.sqrt(K * M1 / 2.0)   # critical damping of one bond (reduced mass m/2)
 KWALL = 1.0e10
 V_PAPER = 0.11
+JITTER_DECK = 0.15                        # in.indentation's lattice irregularity (l)
 SAMPLE_T = 10 * DT_PAPER                  # 1.78e-3 s between samples
 SAMPLE_D = 10 * DT_PAPER * V_PAPER        # 0.196 mm
 DMAX = 0.2

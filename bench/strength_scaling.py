@@ -49,7 +49,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import speed_accuracy as sa  # noqa: E402
 
-JITTER_DECK = 0.15          # in.indentation's default
+JITTER_DECK = sa.JITTER_DECK
 FIELD_SEA = (3.0, 6.1)      # Croasdale 1970, MPa: the range for 0.2-0.6 MPa
 FIELD_FRESH = (5.4, 9.0)    # Miller et al. 1974, MPa: the range for 1.0 MPa
 CHAIN = [(0.2e6, 0.0275), (0.4e6, 0.055), (0.8e6, 0.11)]   # one v / sigma_t: similar if the law holds
