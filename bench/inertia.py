@@ -30,7 +30,6 @@ velocity ramp, default 0), --b (N s/m: the dashpot, default 2.8e4),
 
 import argparse
 import json
-import math
 import os
 import statistics
 import sys
@@ -49,11 +48,8 @@ def paired(runs, seeds, field, V_REF, V_HALF):
     """mean at each velocity, relative change of the mean and its standard error."""
     a = [runs[(s, V_REF)][field] for s in seeds]
     b = [runs[(s, V_HALF)][field] for s in seeds]
-    ma = statistics.mean(a)
-    diff = [(y - x) / ma for x, y in zip(a, b)]
-    n = len(diff)
-    se = statistics.stdev(diff) / math.sqrt(n) if n > 1 else float("nan")
-    return ma, statistics.mean(b), statistics.mean(diff), se
+    d, se = sa.paired_change(a, b)
+    return statistics.mean(a), statistics.mean(b), d, se
 
 
 def main():

@@ -201,6 +201,15 @@ def rel(a, b):
     return (a - b) / b
 
 
+def paired_change(xs, ys):
+    """relative change of the mean of ys against that of xs (the same lattices, in order),
+    and its standard error from the per-lattice differences over the mean of xs."""
+    mx = statistics.mean(xs)
+    diff = [(y - x) / mx for x, y in zip(xs, ys)]
+    se = statistics.stdev(diff) / math.sqrt(len(diff)) if len(diff) > 1 else float("nan")
+    return statistics.mean(diff), se
+
+
 def summarize(runs, items, iref, seeds, paired, metric):
     """per setting: mean, std, paired diff vs reference (mean, se, rms) of `metric`."""
     byk = {r["key"]: r for r in runs}

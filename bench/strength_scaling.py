@@ -38,7 +38,6 @@ repeated. Debian's /usr/bin/python3 with numpy and matplotlib.
 
 import argparse
 import json
-import math
 import os
 import statistics
 import sys
@@ -49,7 +48,6 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import speed_accuracy as sa  # noqa: E402
 
-JITTER_DECK = sa.JITTER_DECK
 FIELD_SEA = (3.0, 6.1)      # Croasdale 1970, MPa: the issue's range for 0.2-0.6 MPa
 FIELD_FRESH = (5.4, 9.0)    # Miller et al. 1974, MPa: the issue's range for 1.0 MPa
 CHAIN = [(0.2e6, 0.0275), (0.4e6, 0.055), (0.8e6, 0.11)]   # one v / sigma_t: similar if the law holds
@@ -100,7 +98,7 @@ def run_all(a, settings):
     return done
 
 
-def first_break_check(a, seed, sa_run, sb_run, lam):
+def first_break_check(a, sa_run, sb_run, lam):
     """largest |stress_b / lam - stress_a| before the first broken bond of either, over the
     stress reached then; and the time of that first break."""
     pa = os.path.join(a.work, "runs", sa_run["key"] + ".dat")
@@ -118,17 +116,10 @@ def first_break_check(a, seed, sa_run, sb_run, lam):
     return float(np.abs(db[:i, 3] / lam - da[:i, 3]).max() / ref), float(da[i - 1, 1]), float(ref)
 
 
-def paired_change(xs, ys):
-    """relative change of the mean of ys against that of xs, standard error from the pairs."""
-    mx = statistics.mean(xs)
-    diff = [(y - x) / mx for x, y in zip(xs, ys)]
-    return statistics.mean(diff), statistics.stdev(diff) / math.sqrt(len(diff))
-
-
 def part_similarity(a):
     seeds = list(range(1, a.seeds + 1))
-    chain = [setting(s, v, JITTER_DECK) for s, v in CHAIN]       # the same v / sigma_t
-    C = setting(0.4e6, 0.11, JITTER_DECK)                          # 0.4 MPa at the paper's v
+    chain = [setting(s, v, sa.JITTER_DECK) for s, v in CHAIN]       # the same v / sigma_t
+    C = setting(0.4e6, 0.11, sa.JITTER_DECK)                          # 0.4 MPa at the paper's v
     done = run_all(a, [(sd, s) for sd in seeds for s in chain + [C]])
     seeds = [sd for sd in seeds if all(store_key(sd, s) in done for s in chain + [C])]
     if len(seeds) < 2:
@@ -137,12 +128,12 @@ def part_similarity(a):
     rr = [[done[store_key(sd, s)] for sd in seeds] for s in chain]
     rc = [done[store_key(sd, C)] for sd in seeds]
     print(f"\n## Similarity: is (lambda sigma_t, lambda v) = lambda x (sigma_t, v)?  "
-          f"(jitter {JITTER_DECK} l, b {sa.B_PAPER:g} N s/m, seeds {seeds[0]}-{seeds[-1]}, {len(seeds)})\n")
+          f"(jitter {sa.JITTER_DECK} l, b {sa.B_PAPER:g} N s/m, seeds {seeds[0]}-{seeds[-1]}, {len(seeds)})\n")
     print("Before the first broken bond (stress curves, every sample up to the last one with no broken bond in either run):\n")
     header("pair", "lambda", "first break at t (s)", "stress then (MPa)", "largest difference / stress then: median (max)")
     for i in range(len(chain) - 1):
         lam = chain[i + 1]["sigt"] / chain[i]["sigt"]
-        c = [first_break_check(a, sd, x, y, lam) for sd, x, y in zip(seeds, rr[i], rr[i + 1])]
+        c = [first_break_check(a, x, y, lam) for x, y in zip(rr[i], rr[i + 1])]
         c = [x for x in c if x]
         if c:
             print(f"| {label(chain[i])} -> {label(chain[i + 1])} | {lam:g} | {min(x[1] for x in c):.3f} .. "
@@ -159,17 +150,17 @@ def part_similarity(a):
     header("comparison", "peak", "displacement at the peak")
     for i in range(len(chain) - 1):
         lam = chain[i + 1]["sigt"] / chain[i]["sigt"]
-        d, se = paired_change([r["peak"] for r in rr[i]], [r["peak"] / lam for r in rr[i + 1]])
-        dd, sed = paired_change([r["dpeak"] for r in rr[i]], [r["dpeak"] / lam for r in rr[i + 1]])
+        d, se = sa.paired_change([r["peak"] for r in rr[i]], [r["peak"] / lam for r in rr[i + 1]])
+        dd, sed = sa.paired_change([r["dpeak"] for r in rr[i]], [r["dpeak"] / lam for r in rr[i + 1]])
         print(f"| ({label(chain[i + 1])}) / {lam:g} against ({label(chain[i])}): the law | "
               f"{100 * d:+.2f} % +- {100 * se:.2f} % | {100 * dd:+.2f} % +- {100 * sed:.2f} % |")
     ia = [k for k, s in enumerate(chain) if s["sigt"] == C["sigt"]][0]
     ib = [k for k, s in enumerate(chain) if s["v"] == C["v"] and s["sigt"] == 2 * C["sigt"]][0]
-    h, seh = paired_change([r["peak"] for r in rc], [r["peak"] for r in rr[ia]])
-    dh, sedh = paired_change([r["dpeak"] for r in rc], [r["dpeak"] for r in rr[ia]])
+    h, seh = sa.paired_change([r["peak"] for r in rc], [r["peak"] for r in rr[ia]])
+    dh, sedh = sa.paired_change([r["dpeak"] for r in rc], [r["dpeak"] for r in rr[ia]])
     print(f"| ({label(chain[ia])}) against ({label(C)}): halving v | {100 * h:+.2f} % +- {100 * seh:.2f} % | "
           f"{100 * dh:+.2f} % +- {100 * sedh:.2f} % |")
-    s2, ses2 = paired_change([r["peak"] for r in rc], [r["peak"] / 2 for r in rr[ib]])
+    s2, ses2 = sa.paired_change([r["peak"] for r in rc], [r["peak"] / 2 for r in rr[ib]])
     print(f"| ({label(chain[ib])}) / 2 against ({label(C)}): doubling sigma_t at fixed v | "
           f"{100 * s2:+.2f} % +- {100 * ses2:.2f} % | |")
     mc = statistics.mean(r["peak"] for r in rc)
@@ -235,7 +226,7 @@ def part_jitter(a):
         lo = [table[(j, s)][0] - table[(j, s)][1] for s in sigts if (j, s) in table]
         hi = [table[(j, s)][2] - table[(j, s)][0] for s in sigts if (j, s) in table]
         ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", ms=4, capsize=2, lw=1.2,
-                    label=f"jitter +-{j:g} l" + (" (deck)" if abs(j - JITTER_DECK) < 1e-9 else ""))
+                    label=f"jitter +-{j:g} l" + (" (deck)" if abs(j - sa.JITTER_DECK) < 1e-9 else ""))
     ax.set_xlabel("tensile strength sigma_t (MPa)")
     ax.set_ylabel("peak mean indentor stress (MPa)")
     ax.set_title(f"Brittle indentation: mean (range) over {len(seeds)} lattices")

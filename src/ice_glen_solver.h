@@ -73,9 +73,10 @@ struct MaxwellGlen {
   // d^2 <= tol p / 3 puts the rate within tol s of the root: one comparison,
   // whose threshold is a constant of the bond type, waits on the iterate
   // (relative to |w| itself while the rate keeps its sign; a rate that
-  // reverses is resolved to tol of its previous size). Only while w0^2 <= 0.9e8 p (then w^2 < 1e8 p: the dashpot
-  // takes at most 1 - 1e-8 of e, so dv stays between dv_old and delta, to
-  // within the tolerance of the rate, without a clamp); a weaker dashpot
+  // reverses is resolved to tol of its previous size). Only while
+  // w0^2 <= 0.9e8 p (then w^2 < 1e8 p: the dashpot takes at most 1 - 1e-8
+  // of e, so dv stays between dv_old and delta, to within the tolerance of
+  // the rate, without a clamp); a weaker dashpot
   // (3 w^2 >> p) or a larger change of the rate goes to step_cold(). With
   // tol = 1e-6 and the paper's sea ice (k = 1 GN/m, B = 19 MN s^(1/3) m^(-1/3),
   // dt = 1.78e-4 s: p = 107) a bond is accepted while its spring stretches

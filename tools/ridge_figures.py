@@ -104,12 +104,21 @@ def force_plot(ax, t, f, label, colour, paper=True):
     ax.grid(alpha=0.3)
 
 
-def layer_breaking(prefix):
-    """Times at which the consolidated layer's broken bonds rise (ridge 1's .dat, column 9)."""
+def layer_broken(prefix):
+    """time and broken bonds of the consolidated layer (ridge 1's .dat, columns 1 and 9),
+    or None without a .dat"""
     if not os.path.exists(prefix + ".dat"):
         return None
     _, d = ave_time.read(prefix + ".dat")
-    t, nl = d[:, 1], d[:, 9]
+    return d[:, 1], d[:, 9]
+
+
+def layer_breaking(prefix):
+    """The first broken bond of the consolidated layer: (its time or None, broken at the end)."""
+    tn = layer_broken(prefix)
+    if tn is None:
+        return None
+    t, nl = tn
     first = np.nonzero(nl > 0)[0]
     return (t[first[0]], nl[-1]) if len(first) else (None, 0.0)
 
@@ -120,10 +129,10 @@ def layer_failure(prefix, t, fx, window=0.5, min_bonds=3.0):
     Returns (time of the first bond broken in that window, bonds broken in it, peak Fx
     before it, lowest Fx in the second after it, the time of that lowest Fx), or None
     without a .dat or without such a window (then the largest number is printed)."""
-    if not os.path.exists(prefix + ".dat"):
+    tn = layer_broken(prefix)
+    if tn is None:
         return None
-    _, d = ave_time.read(prefix + ".dat")
-    td, nl = d[:, 1], d[:, 9]
+    td, nl = tn
     j = np.searchsorted(td, td + window, side="right") - 1
     rise = nl[j] - nl
     i = int(np.argmax(rise))
