@@ -80,22 +80,12 @@ if(NOT _pos EQUAL -1)
 endif()
 
 # --- the styles ---------------------------------------------------------------
-set(ICELATTICE_STYLE_SOURCES
-  src/bond_ice_brittle.cpp
-  src/bond_ice_viscoelastic.cpp
-  src/compute_ice_cracks.cpp
-  src/compute_ice_cracks_atom.cpp
-  src/compute_ice_energy.cpp
-  src/fix_ice_bond_state.cpp
-  src/fix_ice_buoyancy.cpp
-  src/fix_ice_drive.cpp
-  src/fix_ice_indenter.cpp
-  src/ice_bond_base.cpp
-  src/icelattice_register.cpp
-  src/pair_ice_contact.cpp
-)
+# every .cpp in src/ is a style source; glue/ holds the registration, the plugin
+# entry and lmp_ice's driver (glue/README.md)
+file(GLOB ICELATTICE_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(APPEND ICELATTICE_STYLE_SOURCES glue/icelattice_register.cpp)
 add_library(icelattice_styles OBJECT ${ICELATTICE_STYLE_SOURCES})
-target_include_directories(icelattice_styles PUBLIC src "${LAMMPS_SOURCE_DIR}" "${LAMMPS_SOURCE_DIR}/PLUGIN")
+target_include_directories(icelattice_styles PUBLIC src glue "${LAMMPS_SOURCE_DIR}" "${LAMMPS_SOURCE_DIR}/PLUGIN")
 target_compile_definitions(icelattice_styles PUBLIC LAMMPS_SMALLBIG)
 if(ICELATTICE_COMM_2021)
   target_compile_definitions(icelattice_styles PUBLIC ICELATTICE_COMM_2021)
@@ -111,19 +101,19 @@ endif()
 target_link_libraries(icelattice_styles PUBLIC MPI::MPI_CXX)
 
 # plugin for `plugin load` (and the Python registration)
-add_library(icelatticeplugin MODULE src/icelattice_plugin.cpp $<TARGET_OBJECTS:icelattice_styles>)
+add_library(icelatticeplugin MODULE glue/icelattice_plugin.cpp $<TARGET_OBJECTS:icelattice_styles>)
 target_link_libraries(icelatticeplugin PRIVATE icelattice_styles)
 set_target_properties(icelatticeplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 if(NOT ICELATTICE_PLUGIN_ONLY)
   target_link_libraries(icelatticeplugin PRIVATE ${LAMMPS_LIBRARY})
   # keep the styles through `clear` (LAMMPS 29 Sep 2021: Input::clear is
-  # destroy + create + post_create; see src/main_clear.cpp)
+  # destroy + create + post_create; see glue/main_clear.cpp)
   set(_clear_src "")
   if(ICELATTICE_COMM_2021)
-    set(_clear_src src/main_clear.cpp)
+    set(_clear_src glue/main_clear.cpp)
   endif()
-  add_executable(lmp_ice src/main.cpp ${_clear_src} $<TARGET_OBJECTS:icelattice_styles>)
+  add_executable(lmp_ice glue/main.cpp ${_clear_src} $<TARGET_OBJECTS:icelattice_styles>)
   target_link_libraries(lmp_ice PRIVATE icelattice_styles ${LAMMPS_LIBRARY})
 
   enable_testing()

@@ -7,7 +7,41 @@
 # the newest source version apt knows (trixie's, once its deb-src entry is in).
 # Prints the extracted tree.
 # Needs root (it adds a deb-src entry) or an already filled cache.
+# The deb-src entry uses the Debian mirror this machine's apt already uses;
+# ICELATTICE_DEBIAN_MIRROR=URI overrides it (and is needed where none is found).
 set -eu
+
+# The mirror: $ICELATTICE_DEBIAN_MIRROR, else the first http(s) URI of the deb822
+# files /etc/apt/sources.list.d/*.sources (our own icelattice-src-* entries left
+# out), else the first `deb http...` line of /etc/apt/sources.list; security
+# archives only where nothing else is listed.
+debian_mirror() {
+  if [ -n "${ICELATTICE_DEBIAN_MIRROR:-}" ]; then echo "$ICELATTICE_DEBIAN_MIRROR"; return 0; fi
+  uris=""
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] || continue
+    case "$f" in */icelattice-src-*) continue ;; esac
+    uris="$uris $(sed -n 's/^URIs:[[:space:]]*//p' "$f")"
+  done
+  if [ -f /etc/apt/sources.list ]; then
+    uris="$uris $(sed -n 's/^[[:space:]]*deb[[:space:]][[:space:]]*\(\[[^]]*\][[:space:]]*\)\{0,1\}\(https\{0,1\}:\/\/[^[:space:]]*\).*/\2/p' \
+                    /etc/apt/sources.list)"
+  fi
+  fallback=""
+  for u in $uris; do
+    case "$u" in
+      http://*|https://*) ;;
+      *) continue ;;
+    esac
+    case "$u" in
+      *security*) [ -n "$fallback" ] || fallback=$u ;;
+      *) echo "$u"; return 0 ;;
+    esac
+  done
+  [ -n "$fallback" ] || return 1
+  echo "$fallback"
+}
+
 suite=$1; spec=$2; cache=$3
 label=$(echo "$spec" | tr '=/:' '___')
 dest="$cache/$label"
@@ -16,9 +50,14 @@ mkdir -p "$cache"
 list=/etc/apt/sources.list.d/icelattice-src-$suite.sources
 stamp="$cache/.apt-updated-$suite"
 if [ ! -f "$list" ] || [ ! -f "$stamp" ]; then
+  mirror=$(debian_mirror) || {
+    echo "fetch-lammps-source.sh: no Debian mirror found in /etc/apt/sources.list.d/*.sources" \
+         "or /etc/apt/sources.list; pass one: ICELATTICE_DEBIAN_MIRROR=http://<mirror>/debian" >&2
+    exit 1
+  }
   cat > "$list" <<EOT
 Types: deb-src
-URIs: http://deb.debian.org/debian
+URIs: $mirror
 Suites: $suite
 Components: main
 Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg

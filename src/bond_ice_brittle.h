@@ -32,25 +32,22 @@ class BondIceBrittle : public IceBondBase {
   void *extract(const char *, int &) override;
   double stiffness(int type) const override { return (setflag && setflag[type]) ? k[type] : 0.0; }
 
- protected:
-  double *k, *b, *ft;    // spring (N/m), dashpot (N s/m), strength (N) per bond type
+  // the constants of one bond type, side by side for the force loop
   struct TypeCoeff {
     double k, b, ft;
     double b_break;    // the dashpot's share in the breaking test: b, or 0 with break spring
   };
-  int break_spring;    // bond_style keyword break: 0 total (spring + dashpot, default), 1 spring
-  std::vector<TypeCoeff> coeffs;    // k, b, ft side by side, for compute()
-  double tally_dt;    // >= 0: tally dissipated energy over this time step (compute ice/energy)
 
-  void tally_dissipation(int n, const TypeCoeff &c, bool intact, double dr, double rdot, double fs);
+ protected:
+  double *k, *b, *ft;    // spring, dashpot, strength (a force) per bond type
+  int break_spring;      // bond_style keyword break: 0 total (spring + dashpot, default), 1 spring
+  std::vector<TypeCoeff> coeffs;
 
   void allocate();
   void reset_keywords() override { break_spring = 0; }
   bool parse_keyword(const char *name, const char *value) override;
   const char *allowed_keywords() const override { return "break total|spring, handover F"; }
-  template <int TALLY> void eval_newton(int);
-  template <int EVFLAG, int NEWTON_BOND, int TALLY> void eval_dashpot(int);
-  template <int EVFLAG, int NEWTON_BOND, int DASHPOT, int TALLY> void eval();
+  template <bool DASHPOT, bool TALLY> void compute_law(double dt);
 };
 
 }    // namespace LAMMPS_NS

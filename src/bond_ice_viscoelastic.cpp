@@ -14,15 +14,9 @@
 
 #include "bond_ice_viscoelastic.h"
 
-#include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "fix_ice_bond_state.h"
-#include "force.h"
-#include "ice_glen_solver.h"
 #include "memory.h"
-#include "neighbor.h"
-#include "update.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,13 +24,69 @@
 
 using namespace LAMMPS_NS;
 
-using State = FixIceBondState;
+using Store = FixIceBondState;
+
+namespace {
+
+// the values the element keeps per bond-list entry (store->values_list())
+enum { DV = Store::DELTA_V - Store::DELTA_V, DV_OLD = Store::DELTA_V_OLD - Store::DELTA_V,
+       RATE = Store::RATE_W - Store::DELTA_V, RATE_OLD = Store::RATE_W_OLD - Store::DELTA_V, NVISC = 4 };
+
+// The force law. newstep: a new step (else the same step again, from the same start);
+// tally: a compute ice/energy wants the dissipated energy of this step.
+struct MaxwellGlenLaw {
+  static constexpr bool VELOCITY = false;
+  const BondIceViscoelastic::TypeCoeff *coeff;
+  const IceLattice::MaxwellGlen *glen;
+  const double *r0;
+  const unsigned char *status;
+  double *visc;    // DV, DV_OLD, RATE, RATE_OLD per entry
+  Store *store;
+  bool newstep, tally, tally_break;
+
+  double force(int n, int type, double r, double /*rdot*/, double &energy) const
+  {
+    const BondIceViscoelastic::TypeCoeff &c = coeff[type];
+    const double delta = r - r0[n];    // elongation: spring plus dashpot
+    double *const h = visc + NVISC * n;
+    double f;    // tension positive
+    if (status[n] == Store::INTACT) {
+      // spring = dashpot at the end of the step: the implicit Maxwell-Glen step, one
+      // Newton step from the last step's rate, the general solver where that is not
+      // accurate to tol; a repeated solve of a step starts from the same values
+      const double dv_old = newstep ? h[DV] : h[DV_OLD];
+      const double w_old = newstep ? h[RATE] : h[RATE_OLD];
+      const IceLattice::MaxwellGlen &g = glen[type];
+      IceLattice::MaxwellStep step;
+      if (!g.step_warm(delta, dv_old, w_old, step)) step = g.step_cold(delta, dv_old, w_old);
+      f = step.force;
+      h[DV] = step.dv;
+      h[DV_OLD] = dv_old;
+      h[RATE] = step.w;
+      h[RATE_OLD] = w_old;
+      // the dashpot's work in this step: its force times its elongation
+      if (tally) store->accumulate(n, Store::E_DAMP, f * (step.dv - dv_old));
+      if (f > c.ft) {    // breaks at the end of the step: its spring lets go
+        store->set(n, Store::STATUS, Store::BROKEN);
+        if (tally_break) store->accumulate(n, Store::E_BREAK, f * f * c.half_kinv);
+        f = 0.0;
+      }
+    } else {
+      // broken: the spring alone, on its own elongation (delta_v frozen), compression only
+      const double e = delta - h[DV];
+      f = (e < 0.0) ? c.k * e : 0.0;
+    }
+    energy = f * f * c.half_kinv;    // stored in the spring, f^2/(2k)
+    return f;
+  }
+};
+
+}    // namespace
 
 BondIceViscoelastic::BondIceViscoelastic(LAMMPS *lmp) :
-    IceBondBase(lmp), k(nullptr), B(nullptr), nexp(nullptr), ft(nullptr),
-    tol(IceLattice::MaxwellGlen::TOL_DEFAULT)
+    IceBondBase(lmp, "ice/viscoelastic", Store::NVALUES_VISCOELASTIC), k(nullptr), B(nullptr),
+    nexp(nullptr), ft(nullptr), tol(IceLattice::MaxwellGlen::TOL_DEFAULT)
 {
-  style_name = "ice/viscoelastic";
   writedata = 1;
 }
 
@@ -56,125 +106,21 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (neighbor->nbondlist == 0) return;
 
-  // a new step starts from the viscous elongation at the end of the previous
-  // one; a second call for the same step (the setup of a following run, or
-  // after read_restart) starts again from the same value
+  // a new step starts from the viscous elongation at the end of the previous one; a
+  // second call for the same step (the setup of a following run, or after
+  // read_restart) starts again from the same values
   bool newstep;
   const double dt = step_dt(newstep);
-  const bool tally = tally_energy && newstep;
   glen.clear();
   glen.emplace_back(1.0, 1.0, 3.0, 0.0);    // type 0: unused
   for (int i = 1; i <= atom->nbondtypes; i++) glen.emplace_back(k[i], B[i], nexp[i], dt, tol);
   coeffs.resize(atom->nbondtypes + 1);
   for (int i = 1; i <= atom->nbondtypes; i++) coeffs[i] = {k[i], ft[i], 0.5 / k[i]};
 
-  // one copy of the force loop per combination of the run's options
-  if (evflag) {
-    if (force->newton_bond) eval<1, 1>(newstep, tally);
-    else eval<1, 0>(newstep, tally);
-  } else {
-    if (force->newton_bond) eval<0, 1>(newstep, tally);
-    else eval<0, 0>(newstep, tally);
-  }
-}
-
-template <int EVFLAG, int NEWTON_BOND> void BondIceViscoelastic::eval(bool newstep, bool tally)
-{
-  const int nbondlist = neighbor->nbondlist;
-  const int nlocal = atom->nlocal;
-  // flat views of LAMMPS's contiguous per-atom and bond-list arrays (x[i][d] == xx[3*i+d])
-  const double *__restrict const xx = atom->x[0];
-  double *__restrict const ff = atom->f[0];
-  const int *__restrict const bondlist = neighbor->bondlist[0];
-  const double *__restrict const r0 = state->r0_list();
-  const unsigned char *const status = state->status_list();    // set() writes it
-  // the bond's viscous elongation now and at the start of the step, the dashpot's
-  // rate^(1/n) in the step and the one it was solved from: hot[4n] ... hot[4n+3]
-  // (contiguous per bond)
-  static_assert(State::NHOT == 4 && State::DELTA_V_OLD == State::DELTA_V + 1 &&
-                    State::RATE_W == State::DELTA_V + 2 && State::RATE_W_OLD == State::DELTA_V + 3,
-                "the layout of the per-bond viscous values");
-  double *__restrict const hot = state->hot_list();
-  const IceLattice::MaxwellGlen *__restrict const glen_t = glen.data();
-  const TypeCoeff *__restrict const coeff = coeffs.data();
-  const bool handover = state->handover;
-  const int *const atype = atom->type;
-
-  for (int n = 0; n < nbondlist; n++) {
-    const int i1 = bondlist[3 * n];
-    const int i2 = bondlist[3 * n + 1];
-    const int type = bondlist[3 * n + 2];
-    if (type <= 0) continue;    // bond turned off by another command
-    const TypeCoeff &c = coeff[type];
-
-    const double *const x1 = xx + 3 * i1;
-    const double *const x2 = xx + 3 * i2;
-    const double delx = x1[0] - x2[0];
-    const double dely = x1[1] - x2[1];
-    const double delz = x1[2] - x2[2];
-    const double rsq = delx * delx + dely * dely + delz * delz;
-    const double r = sqrt(rsq);
-    // 1/r as r/r^2: the division runs beside the square root, not after it;
-    // coincident nodes (closer than 1e-150: 1/r^2 would overflow): no direction, no force
-    const double rinv = (rsq > 1e-300) ? r * (1.0 / rsq) : 0.0;
-    const double delta = r - r0[n];    // elongation: spring plus dashpot
-    // [0] delta_v, [1] delta_v at the step's start, [2] rate, [3] the rate solved from
-    double *const h = hot + State::NHOT * n;
-
-    double fs;    // tension positive
-    if (status[n] == State::INTACT) {
-      // spring = dashpot at the end of the step: the implicit Maxwell-Glen step
-      // a repeated solve of a step starts from the same values as the first
-      const double dv_old = newstep ? h[0] : h[1];
-      const double w_old = newstep ? h[2] : h[3];
-      // (one Newton step from the last step's rate; the general solver where
-      // that is not accurate to tol)
-      const IceLattice::MaxwellGlen &g = glen_t[type];
-      IceLattice::MaxwellStep step;
-      if (!g.step_warm(delta, dv_old, w_old, step)) step = g.step_cold(delta, dv_old, w_old);
-      fs = step.force;
-      h[0] = step.dv;
-      h[1] = dv_old;
-      h[2] = step.w;
-      h[3] = w_old;
-      // the dashpot's work in this step: its force times its elongation
-      if (tally) state->add_energy(n, State::E_DAMP, fs * (step.dv - dv_old));
-      if (fs > c.ft) {    // breaks at the end of the step: its spring lets go
-        state->set(n, State::STATUS, State::BROKEN);
-        if (tally_energy) state->add_energy(n, State::E_BREAK, fs * fs * c.half_kinv);
-        fs = 0.0;    // broken, in tension
-      }
-    } else {
-      // broken: the spring alone, on its own elongation (delta_v frozen), compression only
-      const double e = delta - h[0];
-      fs = (e < 0.0) ? c.k * e : 0.0;
-      // separated beyond reach: over to the contacts (pair ice/contact), for good
-      if (handover && e >= 0.0) state->hand_over(n, r * r, atype[i1], atype[i2]);
-    }
-
-    const double fbond = -fs * rinv;
-    if (NEWTON_BOND || i1 < nlocal) {
-      double *const f1 = ff + 3 * i1;
-      f1[0] += delx * fbond;
-      f1[1] += dely * fbond;
-      f1[2] += delz * fbond;
-    }
-    if (NEWTON_BOND || i2 < nlocal) {
-      double *const f2 = ff + 3 * i2;
-      f2[0] -= delx * fbond;
-      f2[1] -= dely * fbond;
-      f2[2] -= delz * fbond;
-    }
-    // energy stored in the spring, fs^2/(2k)
-    if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, fs * fs * c.half_kinv, fbond, delx, dely, delz);
-  }
-}
-
-void BondIceViscoelastic::init_style()
-{
-  IceBondBase::init_style();
-  state->check_blowup = 0;    // creep may take an element far beyond its rest length
-  state->cache_viscous = 1;   // delta_v and its rate per bond-list entry, contiguous
+  const MaxwellGlenLaw law{coeffs.data(), glen.data(), store->r0_list(), store->status_list(),
+                           store->values_list(), store, newstep, tally_energy && newstep,
+                           tally_energy != 0};
+  bond_loop(law);
 }
 
 void BondIceViscoelastic::allocate()
@@ -194,7 +140,7 @@ void BondIceViscoelastic::allocate()
 bool BondIceViscoelastic::parse_keyword(const char *name, const char *value)
 {
   if (strcmp(name, "tol") != 0) return false;
-  const double t = utils::numeric(FLERR, value, false, lmp);
+  const double t = IceLattice::ArgParser(lmp, "Bond_style ice/viscoelastic").number("tol", value);
   if (!(t >= 1e-15 && t <= 1e-3))
     error->all(FLERR, "Bond_style ice/viscoelastic: tol must be between 1e-15 and 1e-3, got {}", value);
   tol = t;
@@ -205,14 +151,16 @@ bool BondIceViscoelastic::parse_keyword(const char *name, const char *value)
 
 void BondIceViscoelastic::coeff(int narg, char **arg)
 {
-  bad_count(narg, 5, "bond_coeff T k B n Ft");
+  check_coeff_count(narg, 5, "bond_coeff T k B n Ft");
   if (!allocated) allocate();
+  make_store();    // the box exists now
   int ilo, ihi;
   check_type_range(arg[0], ilo, ihi);
-  const double k_one = parse_positive("k", arg[1]);
-  const double B_one = parse_positive("B", arg[2]);
-  const double n_one = parse_positive("n", arg[3]);
-  const double ft_one = parse_strength(arg[4]);
+  const IceLattice::ArgParser args = coeff_parser();
+  const double k_one = args.number("k", arg[1], args.POSITIVE);
+  const double B_one = args.number("B", arg[2], args.POSITIVE);
+  const double n_one = args.number("n", arg[3], args.POSITIVE);
+  const double ft_one = args.number_or_inf("Ft", arg[4]);
 
   for (int i = ilo; i <= ihi; i++) {
     k[i] = k_one;
@@ -269,12 +217,12 @@ double BondIceViscoelastic::single(int type, double rsq, int i, int j, double &f
   fforce = 0.0;
   if (type <= 0) return 0.0;
   const double r = sqrt(rsq);
-  const double *s = bond_state(i, j);
-  if (!s || s[State::STATUS] == State::UNSET) return 0.0;
-  const double delta = r - s[State::R0];
-  const double e = delta - s[State::DELTA_V];    // the spring's elongation
+  const double *s = bond_values(i, j);
+  if (!s || s[Store::STATUS] == Store::UNSET) return 0.0;
+  const double delta = r - s[Store::R0];
+  const double e = delta - s[Store::DELTA_V];    // the spring's elongation
   double fs = k[type] * e;
-  if (s[State::STATUS] != State::INTACT && e >= 0.0) fs = 0.0;    // broken: compression only
+  if (s[Store::STATUS] != Store::INTACT && e >= 0.0) fs = 0.0;    // broken: compression only
   fforce = (r > 0.0) ? -fs / r : 0.0;
   return 0.5 * fs * fs / k[type];
 }

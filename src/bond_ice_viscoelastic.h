@@ -25,7 +25,6 @@ class BondIceViscoelastic : public IceBondBase {
   ~BondIceViscoelastic() override;
   void compute(int, int) override;
   void coeff(int, char **) override;
-  void init_style() override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_data(FILE *) override;
@@ -33,20 +32,21 @@ class BondIceViscoelastic : public IceBondBase {
   void *extract(const char *, int &) override;
   double stiffness(int type) const override { return (setflag && setflag[type]) ? k[type] : 0.0; }
 
- protected:
-  double *k, *B, *nexp, *ft;    // spring (N/m), dashpot B, Glen exponent n, strength (N)
-  double tol;    // bond_style keyword tol: accuracy of the one-Newton-step update (n = 3)
-  std::vector<IceLattice::MaxwellGlen> glen;    // per type, for this step's dt
+  // the constants of one bond type, side by side for the force loop
   struct TypeCoeff {
     double k, ft, half_kinv;
   };
-  std::vector<TypeCoeff> coeffs;    // per type, side by side, for compute()
+
+ protected:
+  double *k, *B, *nexp, *ft;    // spring, dashpot B, Glen exponent n, strength (a force)
+  double tol;    // bond_style keyword tol: accuracy of the one-Newton-step update (n = 3)
+  std::vector<IceLattice::MaxwellGlen> glen;    // per type, for this step's dt
+  std::vector<TypeCoeff> coeffs;
 
   void allocate();
   void reset_keywords() override { tol = IceLattice::MaxwellGlen::TOL_DEFAULT; }
   bool parse_keyword(const char *name, const char *value) override;
   const char *allowed_keywords() const override { return "tol T, handover F"; }
-  template <int EVFLAG, int NEWTON_BOND> void eval(bool newstep, bool tally);
 };
 
 }    // namespace LAMMPS_NS

@@ -46,7 +46,7 @@ void ComputeIceCracks::compute_vector()
 {
   invoked_vector = update->ntimestep;
 
-  FixIceBondState *state = IceBondBase::find_state(modify);
+  FixIceBondState *state = IceBondBase::find_store(modify);
 
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
@@ -71,7 +71,7 @@ void ComputeIceCracks::compute_vector()
       const double *s = state ? state->find(i, jtag) : nullptr;
       if (s && s[FixIceBondState::STATUS] >= FixIceBondState::BROKEN) {
         local[0] += 1.0;
-        local[1] += state->crack_measure(s[FixIceBondState::R0]);
+        local[1] += crack_measure(domain->dimension, s[FixIceBondState::R0]);
       } else {
         local[2] += 1.0;
       }
@@ -81,7 +81,7 @@ void ComputeIceCracks::compute_vector()
   if (state)
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
-      const double *acc = state->array_atom[i];
+      const double *acc = state->accumulators(i);
       local[0] += 0.5 * acc[FixIceBondState::N_REMOVED];
       local[1] += acc[FixIceBondState::L_REMOVED];
     }

@@ -48,7 +48,7 @@ void ComputeIceCracksAtom::compute_peratom()
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) nbroken[i] = 0.0;
 
-  FixIceBondState *state = IceBondBase::find_state(modify);
+  FixIceBondState *state = IceBondBase::find_store(modify);
   const int newton_bond = force->newton_bond;
   int *num_bond = atom->num_bond;
   int **bond_type = atom->bond_type;
@@ -70,7 +70,7 @@ void ComputeIceCracksAtom::compute_peratom()
   if (newton_bond) IceLattice::reverse_comm(comm, this);
   // and the bonds removed at the hand-over to contacts
   if (state)
-    for (int i = 0; i < atom->nlocal; i++) nbroken[i] += state->array_atom[i][FixIceBondState::N_REMOVED];
+    for (int i = 0; i < atom->nlocal; i++) nbroken[i] += state->accumulators(i)[FixIceBondState::N_REMOVED];
   for (int i = 0; i < atom->nlocal; i++)
     if (!(atom->mask[i] & groupbit)) nbroken[i] = 0.0;
 }

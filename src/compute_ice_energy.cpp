@@ -54,13 +54,13 @@ void ComputeIceEnergy::compute_vector()
 {
   invoked_vector = update->ntimestep;
   double local[3] = {0.0, 0.0, 0.0};
-  FixIceBondState *state = IceBondBase::find_state(modify);
-  if (state && state->array_atom) {
+  FixIceBondState *state = IceBondBase::find_store(modify);
+  if (state) {
     int *mask = atom->mask;
     for (int i = 0; i < atom->nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
-      local[0] += state->array_atom[i][FixIceBondState::E_DAMP];
-      local[1] += state->array_atom[i][FixIceBondState::E_BREAK];
+      local[0] += state->accumulators(i)[FixIceBondState::E_DAMP];
+      local[1] += state->accumulators(i)[FixIceBondState::E_BREAK];
     }
   }
   local[2] = local[0] + local[1];

@@ -5,13 +5,12 @@
    A rigid straight segment (2-D, in the xy plane) that pushes the nodes of
    the group away: a node is a disk of radius R; where it overlaps the
    segment by delta = R - d (d: distance from the node to the segment), the
-   segment pushes it along the normal n with F_n = K delta - C v_n (never
-   pulling), and Coulomb friction acts through a tangential spring kt:
-   F_t = -kt xi, |F_t| <= mu F_n (xi: the tangential displacement since
-   contact, reset when contact ends; it slips when the bound is reached).
-   `move vx vy vz` gives the segment a constant velocity. Output: the force
-   of the ice ON the structure [1-3], the number of nodes in contact [4];
-   fix_modify energy yes adds the penalty energy K delta^2/2 to pe.
+   contact law of ice_contact.h acts along the normal n from the segment to
+   the node (spring kn, dashpot C, Coulomb friction mu through a tangential
+   spring kt; its history is kept per atom). `move vx vy vz` gives the
+   segment a constant velocity. Output: the force of the ice ON the
+   structure [1-3], the number of nodes in contact [4]; fix_modify energy
+   yes adds the contact springs' energy to pe.
 ------------------------------------------------------------------------- */
 
 #include "fix_ice_indenter.h"
@@ -22,6 +21,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "ice_args.h"
 #include "memory.h"
 #include "update.h"
 
@@ -32,29 +32,21 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-static double read_number(LAMMPS *lmp, const char *what, const char *arg)
-{
-  char *end = nullptr;
-  const double v = strtod(arg, &end);
-  if (!end || *end != '\0' || !std::isfinite(v))
-    lmp->error->all(FLERR, "Fix ice/indenter: {} must be a number, got '{}'", what, arg);
-  return v;
-}
-
 FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), damp(0.0), mu(0.0), kt(-1.0), radius(-1.0), shiftstep(0), esum(0.0),
-    force_flag(0), xi(nullptr), nmax_xi(0)
+    Fix(lmp, narg, arg), radius(-1.0), shiftstep(0), esum(0.0), force_flag(0), history(nullptr),
+    nmax_history(0)
 {
+  const IceLattice::ArgParser args(lmp, "Fix ice/indenter");
   const char *usage = "fix ID group ice/indenter segment x1 y1 x2 y2 kn K [damp C] [mu MU] "
-                      "[kt KT] [radius R] [move vx vy vz]";
+                      "[kt KT] [radius R] [move vx vy vz] [limit_damping]";
   if (narg < 10 || strcmp(arg[3], "segment") != 0 || strcmp(arg[8], "kn") != 0)
     error->all(FLERR, "Illegal fix ice/indenter command: expected '{}'", usage);
-  a0[0] = read_number(lmp, "x1", arg[4]);
-  a0[1] = read_number(lmp, "y1", arg[5]);
-  b0[0] = read_number(lmp, "x2", arg[6]);
-  b0[1] = read_number(lmp, "y2", arg[7]);
-  kn = read_number(lmp, "kn", arg[9]);
-  if (kn <= 0.0) error->all(FLERR, "Fix ice/indenter: kn must be > 0, got {}", arg[9]);
+  a0[0] = args.number("x1", arg[4]);
+  a0[1] = args.number("y1", arg[5]);
+  b0[0] = args.number("x2", arg[6]);
+  b0[1] = args.number("y2", arg[7]);
+  law.kn = args.number("kn", arg[9], args.POSITIVE);
+  double kt = -1.0;
   if (std::hypot(b0[0] - a0[0], b0[1] - a0[1]) <= 0.0)
     error->all(FLERR, "Fix ice/indenter: the segment ({},{})-({},{}) has zero length", arg[4],
                arg[5], arg[6], arg[7]);
@@ -62,24 +54,21 @@ FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
   int iarg = 10;
   while (iarg < narg) {
     const std::string key(arg[iarg]);
-    const int need = (key == "move") ? 3 : 1;
+    const int need = (key == "move") ? 3 : (key == "limit_damping") ? 0 : 1;
     if (iarg + need >= narg)
       error->all(FLERR, "Fix ice/indenter: keyword {} needs {} value(s)", key, need);
-    if (key == "damp") {
-      damp = read_number(lmp, "damp", arg[iarg + 1]);
-      if (damp < 0.0) error->all(FLERR, "Fix ice/indenter: damp must be >= 0, got {}", arg[iarg + 1]);
+    if (key == "limit_damping") {
+      law.limit_damping = true;
+    } else if (key == "damp") {
+      law.damp = args.number("damp", arg[iarg + 1], args.NONNEG);
     } else if (key == "mu") {
-      mu = read_number(lmp, "mu", arg[iarg + 1]);
-      if (mu < 0.0) error->all(FLERR, "Fix ice/indenter: mu must be >= 0, got {}", arg[iarg + 1]);
+      law.mu = args.number("mu", arg[iarg + 1], args.NONNEG);
     } else if (key == "kt") {
-      kt = read_number(lmp, "kt", arg[iarg + 1]);
-      if (kt <= 0.0) error->all(FLERR, "Fix ice/indenter: kt must be > 0, got {}", arg[iarg + 1]);
+      kt = args.number("kt", arg[iarg + 1], args.POSITIVE);
     } else if (key == "radius") {
-      radius = read_number(lmp, "radius", arg[iarg + 1]);
-      if (radius <= 0.0)
-        error->all(FLERR, "Fix ice/indenter: radius must be > 0, got {}", arg[iarg + 1]);
+      radius = args.number("radius", arg[iarg + 1], args.POSITIVE);
     } else if (key == "move") {
-      for (int d = 0; d < 3; d++) vmove[d] = read_number(lmp, "move velocity", arg[iarg + 1 + d]);
+      for (int d = 0; d < 3; d++) vmove[d] = args.number("move velocity", arg[iarg + 1 + d]);
     } else {
       error->all(FLERR, "Fix ice/indenter: unknown keyword '{}' (expected '{}')", key, usage);
     }
@@ -87,7 +76,10 @@ FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
   }
   if (radius < 0.0)
     error->all(FLERR, "Fix ice/indenter: the node radius is not set: add 'radius R' (m), e.g. half the lattice spacing");
-  if (kt < 0.0) kt = 0.5 * kn;
+  // the tangential spring acts only with friction
+  if (kt < 0.0) kt = IceLattice::KT_PER_KN_DEFAULT * law.kn;
+  law.kt = (law.mu > 0.0) ? kt : 0.0;
+
   shift[0] = shift[1] = shift[2] = 0.0;
   shiftstep = update->ntimestep;
   dtlast = update->dt;
@@ -101,7 +93,7 @@ FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
   energy_global_flag = 1;
   restart_global = 1;
   dynamic_group_allow = 1;
-  if (mu > 0.0) {
+  if (law.keeps_history()) {
     restart_peratom = 1;
     create_attribute = 1;
     grow_arrays(atom->nmax);
@@ -112,11 +104,11 @@ FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
 
 FixIceIndenter::~FixIceIndenter()
 {
-  if (mu > 0.0) {
+  if (history) {
     atom->delete_callback(id, Atom::GROW);
     atom->delete_callback(id, Atom::RESTART);
   }
-  memory->destroy(xi);
+  memory->destroy(history);
 }
 
 int FixIceIndenter::setmask()
@@ -142,22 +134,22 @@ void FixIceIndenter::init()
 
 void FixIceIndenter::setup(int /*vflag*/)
 {
-  apply(false);    // the forces of the current step again: friction does not slide on
+  apply(IceLattice::ContactStep::REPEAT);    // the forces of the current step again
 }
 
 void FixIceIndenter::min_setup(int /*vflag*/)
 {
-  apply(false);
+  apply(IceLattice::ContactStep::STATIC);
 }
 
 void FixIceIndenter::min_post_force(int /*vflag*/)
 {
-  apply(true);
+  apply(IceLattice::ContactStep::STATIC);
 }
 
 void FixIceIndenter::post_force(int /*vflag*/)
 {
-  apply(true);
+  apply(IceLattice::ContactStep::ADVANCE);
 }
 
 void FixIceIndenter::current_segment(double *a, double *b)
@@ -170,10 +162,9 @@ void FixIceIndenter::current_segment(double *a, double *b)
   }
 }
 
-/* advance: a new step (the friction spring slides by v_t dt); else the
-   forces of the current step again (setup of a following run) */
+/* the contact law on every node of the group that overlaps the segment */
 
-void FixIceIndenter::apply(bool advance)
+void FixIceIndenter::apply(IceLattice::ContactStep step)
 {
   double a[2], b[2];
   current_segment(a, b);
@@ -199,51 +190,35 @@ void FixIceIndenter::apply(bool advance)
     const double dx = x[i][0] - (a[0] + s * ex);
     const double dy = x[i][1] - (a[1] + s * ey);
     const double d = sqrt(dx * dx + dy * dy);
+    double *h = history ? history[i] : nullptr;
     if (d >= radius) {
-      if (xi && advance) xi[i][0] = xi[i][1] = xi[i][2] = 0.0;    // out of contact: no memory
+      // out of contact: no memory
+      if (h && step == IceLattice::ContactStep::ADVANCE)
+        for (int k = 0; k < HISTORY_WIDTH; k++) h[k] = 0.0;
       continue;
     }
-    double nx, ny;    // normal from the segment to the node
+    double n[3] = {0.0, 0.0, 0.0};    // normal from the segment to the node
     if (d > 0.0) {
-      nx = dx / d;
-      ny = dy / d;
+      n[0] = dx / d;
+      n[1] = dy / d;
     } else {    // on the segment: its left normal
       const double len = sqrt(len2);
-      nx = -ey / len;
-      ny = ex / len;
+      n[0] = -ey / len;
+      n[1] = ex / len;
     }
-    const double delta = radius - d;
-    const double vrx = v[i][0] - vmove[0], vry = v[i][1] - vmove[1];
-    const double vn = vrx * nx + vry * ny;
-    double fn = kn * delta - damp * vn;
-    if (fn < 0.0) fn = 0.0;    // a wall pushes, never pulls
-    double fx = fn * nx, fy = fn * ny;
+    const double vr[3] = {v[i][0] - vmove[0], v[i][1] - vmove[1], v[i][2] - vmove[2]};
+    const bool touching = h && h[TOUCHING] != 0.0;
+    const IceLattice::ContactForce cf = IceLattice::contact_force(law, radius - d, n, vr, h, touching, dt, step);
+    if (h) h[TOUCHING] = 1.0;
 
-    if (xi) {
-      // tangential spring on the sliding displacement, capped by mu fn
-      const double tx = -ny, ty = nx;
-      const double vt = vrx * tx + vry * ty;
-      double xt = xi[i][0] * tx + xi[i][1] * ty + (advance ? vt * dt : 0.0);    // in the current tangent
-      double ft = -kt * xt;
-      const double fmax = mu * fn;
-      if (fabs(ft) > fmax) {    // slip: the spring stays at the Coulomb bound
-        ft = (ft > 0.0) ? fmax : -fmax;
-        xt = -ft / kt;
-      }
-      if (advance) {
-        xi[i][0] = xt * tx;
-        xi[i][1] = xt * ty;
-      }
-      fx += ft * tx;
-      fy += ft * ty;
-    }
-
-    f[i][0] += fx;
-    f[i][1] += fy;
-    fsum[0] -= fx;    // the force of the ice on the structure
-    fsum[1] -= fy;
+    f[i][0] += cf.f[0];
+    f[i][1] += cf.f[1];
+    f[i][2] += cf.f[2];
+    fsum[0] -= cf.f[0];    // the force of the ice on the structure
+    fsum[1] -= cf.f[1];
+    fsum[2] -= cf.f[2];
     fsum[3] += 1.0;
-    esum += 0.5 * kn * delta * delta;
+    esum += cf.spring_energy;
   }
 }
 
@@ -285,43 +260,44 @@ void FixIceIndenter::restart(char *buf)
 
 double FixIceIndenter::memory_usage()
 {
-  return xi ? 3.0 * atom->nmax * sizeof(double) : 0.0;
+  return history ? (double) HISTORY_WIDTH * atom->nmax * sizeof(double) : 0.0;
 }
 
 void FixIceIndenter::grow_arrays(int nmax)
 {
-  memory->grow(xi, nmax, 3, "ice/indenter:xi");
-  for (int i = nmax_xi; i < nmax; i++) xi[i][0] = xi[i][1] = xi[i][2] = 0.0;
-  nmax_xi = nmax;
+  memory->grow(history, nmax, HISTORY_WIDTH, "ice/indenter:history");
+  for (int i = nmax_history; i < nmax; i++) set_arrays(i);
+  nmax_history = nmax;
 }
 
 void FixIceIndenter::copy_arrays(int i, int j, int /*delflag*/)
 {
-  for (int d = 0; d < 3; d++) xi[j][d] = xi[i][d];
+  for (int k = 0; k < HISTORY_WIDTH; k++) history[j][k] = history[i][k];
 }
 
 void FixIceIndenter::set_arrays(int i)
 {
-  if (xi) xi[i][0] = xi[i][1] = xi[i][2] = 0.0;
+  if (history)
+    for (int k = 0; k < HISTORY_WIDTH; k++) history[i][k] = 0.0;
 }
 
 int FixIceIndenter::pack_exchange(int i, double *buf)
 {
-  for (int d = 0; d < 3; d++) buf[d] = xi[i][d];
-  return 3;
+  for (int k = 0; k < HISTORY_WIDTH; k++) buf[k] = history[i][k];
+  return HISTORY_WIDTH;
 }
 
 int FixIceIndenter::unpack_exchange(int nlocal, double *buf)
 {
-  for (int d = 0; d < 3; d++) xi[nlocal][d] = buf[d];
-  return 3;
+  for (int k = 0; k < HISTORY_WIDTH; k++) history[nlocal][k] = buf[k];
+  return HISTORY_WIDTH;
 }
 
 int FixIceIndenter::pack_restart(int i, double *buf)
 {
-  buf[0] = 4;
-  for (int d = 0; d < 3; d++) buf[d + 1] = xi[i][d];
-  return 4;
+  buf[0] = HISTORY_WIDTH + 1;
+  for (int k = 0; k < HISTORY_WIDTH; k++) buf[k + 1] = history[i][k];
+  return HISTORY_WIDTH + 1;
 }
 
 void FixIceIndenter::unpack_restart(int nlocal, int nth)
@@ -329,15 +305,16 @@ void FixIceIndenter::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  for (int d = 0; d < 3; d++) xi[nlocal][d] = extra[nlocal][m + 1 + d];
+  const int n = MIN(HISTORY_WIDTH, static_cast<int>(extra[nlocal][m]) - 1);
+  for (int k = 0; k < HISTORY_WIDTH; k++) history[nlocal][k] = (k < n) ? extra[nlocal][m + 1 + k] : 0.0;
 }
 
 int FixIceIndenter::size_restart(int /*nlocal*/)
 {
-  return 4;
+  return HISTORY_WIDTH + 1;
 }
 
 int FixIceIndenter::maxsize_restart()
 {
-  return 4;
+  return HISTORY_WIDTH + 1;
 }

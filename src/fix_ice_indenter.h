@@ -13,6 +13,7 @@ FixStyle(ice/indenter,FixIceIndenter);
 #define LMP_FIX_ICE_INDENTER_H
 
 #include "fix.h"
+#include "ice_contact.h"
 
 namespace LAMMPS_NS {
 
@@ -44,18 +45,22 @@ class FixIceIndenter : public Fix {
 
  private:
   double a0[2], b0[2];     // segment end points at the start
-  double kn, damp, mu, kt, radius;
+  IceLattice::ContactCoeff law;    // the contact law's constants
+  double radius;                   // of the nodes' disks
   double vmove[3];         // segment velocity
   double shift[3];         // displacement of the segment so far
   bigint shiftstep;        // the step at which shift applies
   double dtlast;           // the time step the segment moves with
   double esum, fsum[4], fall[4];
   int force_flag;
-  double **xi;             // per atom: tangential spring elongation (friction)
-  int nmax_xi;
+  // per atom: the contact's history (ice_contact.h), and whether it touched in the
+  // last step; allocated only when the law keeps a history (friction or damping)
+  static constexpr int TOUCHING = IceLattice::NHISTORY, HISTORY_WIDTH = IceLattice::NHISTORY + 1;
+  double **history;
+  int nmax_history;
 
   void current_segment(double *a, double *b);
-  void apply(bool advance);
+  void apply(IceLattice::ContactStep step);
 };
 
 }    // namespace LAMMPS_NS

@@ -5,48 +5,67 @@
 
 #include "ice_bond_base.h"
 
-#include "atom.h"
+#include "citeme.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
-#include "fix_ice_bond_state.h"
-#include "force.h"
 #include "modify.h"
-#include "pair.h"
 #include "output.h"
+#include "pair.h"
 #include "thermo.h"
 #include "update.h"
 
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
-#include <limits>
 #include <string>
 
 using namespace LAMMPS_NS;
 
-IceBondBase::IceBondBase(LAMMPS *lmp) :
-    Bond(lmp), state(nullptr), tally_energy(0), style_name("ice"), nvalues_needed(NVALUES),
-    needs_ghost_velocity(false),
-    laststep(-1), lastdt(0.0), handover_factor(FixIceBondState::HANDOVER_DEFAULT)
+// a broken or intact element whose spring is stretched or compressed by more than
+// BLOWUP r0 + BLOWUP_ABS: no ice element survives that, the run has gone unstable
+static constexpr double BLOWUP = 10.0, BLOWUP_ABS = 1e-6;
+
+IceBondBase::IceBondBase(LAMMPS *lmp, const char *style, int nvalues) :
+    Bond(lmp), tally_energy(0), style_name(style), nvalues_needed(nvalues), store(nullptr),
+    handover(nullptr), check_stretch(false), needs_ghost_velocity(false), store_from_restart(false), laststep(-1),
+    lastdt(0.0), handover_factor(FixIceHandover::FACTOR_DEFAULT)
 {
+  if (lmp->citeme) lmp->citeme->add(IceLattice::CITE_SAYED_TIMCO);
+  // the per-bond store exists from the bond style on, once there is a box (a fix needs
+  // one), so that f_ICE_BOND_STATE works before the first run
+  if (domain->box_exist) make_store();
 }
+
+// the store of this input, made if there is none; a later bond style of the same
+// input keeps it, and its damage
+void IceBondBase::make_store()
+{
+  store = find_store(modify);
+  if (!store && modify->find_fix(FixIceBondState::ID) >= 0)
+    error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond store",
+               style_name, FixIceBondState::ID);
+  if (!store)
+    store = dynamic_cast<FixIceBondState *>(
+        modify->add_fix(fmt::format("{} all ice/bond/state {}", FixIceBondState::ID, nvalues_needed)));
+}
+
+IceBondBase::~IceBondBase() = default;
 
 /* bond_style ice/... [handover F] [keywords of the style] */
 
 void IceBondBase::settings(int narg, char **arg)
 {
   // a bond_style command without a keyword restores its default
-  handover_factor = FixIceBondState::HANDOVER_DEFAULT;
+  handover_factor = FixIceHandover::FACTOR_DEFAULT;
   reset_keywords();
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal bond_style {} command: keyword {} needs a value (allowed: {})",
                  style_name, arg[iarg], allowed_keywords());
     if (strcmp(arg[iarg], "handover") == 0) {
-      const double f = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(f >= 1.0) || std::isinf(f))
-        error->all(FLERR,
-                   "Bond_style {}: handover must be a finite multiple of the rest length r0, >= 1, got {}",
+      const double f = IceLattice::ArgParser(lmp, fmt::format("Bond_style {}", style_name))
+                           .number("handover (a multiple of the rest length r0)", arg[iarg + 1]);
+      if (f < 1.0)
+        error->all(FLERR, "Bond_style {}: handover must be a finite multiple of the rest length r0, >= 1, got {}",
                    style_name, arg[iarg + 1]);
       handover_factor = f;
     } else if (!parse_keyword(arg[iarg], arg[iarg + 1])) {
@@ -65,11 +84,14 @@ void IceBondBase::read_restart_settings(FILE *fp)
 {
   if (comm->me == 0) utils::sfread(FLERR, &handover_factor, sizeof(double), 1, fp, nullptr, error);
   MPI_Bcast(&handover_factor, 1, MPI_DOUBLE, 0, world);
+  // read_restart makes the bond style before it reads the atoms: the store made by the
+  // constructor is made again at init, when the atoms' stored values are there
+  store_from_restart = true;
 }
 
-FixIceBondState *IceBondBase::find_state(Modify *modify)
+FixIceBondState *IceBondBase::find_store(Modify *modify)
 {
-  const int ifix = modify->find_fix(STATE_FIX_ID);
+  const int ifix = modify->find_fix(FixIceBondState::ID);
   return (ifix >= 0) ? dynamic_cast<FixIceBondState *>(modify->fix[ifix]) : nullptr;
 }
 
@@ -99,14 +121,12 @@ void IceBondBase::read_step(FILE *fp)
   MPI_Bcast(&lastdt, 1, MPI_DOUBLE, 0, world);
 }
 
-IceBondBase::~IceBondBase() = default;
-
 void IceBondBase::init_style()
 {
   if (atom->molecular != 1)
     error->all(FLERR, "Bond style {} requires an atom style with bonds (e.g. atom_style bond)",
                style_name);
-  // the per-bond state is indexed by the whole bond list; bond_style hybrid hands each
+  // the store is indexed by the whole bond list; bond_style hybrid hands each
   // sub-style a list of its own
   if (utils::strmatch(force->bond_style, "^hybrid"))
     error->all(FLERR,
@@ -123,8 +143,8 @@ void IceBondBase::init_style()
   // if its atoms meet again), also when its atoms drift apart beyond the ghost-atom
   // cutoff: such a bond carries no force, so LAMMPS may drop it from the bond list
   // of a step instead of stopping with "Bond atoms missing". With pair ice/contact,
-  // such bonds are removed at the hand-over before they get that far, so a missing
-  // bond atom stays an error.
+  // such bonds are handed over before they get that far, so a missing bond atom
+  // stays an error.
   Pair *contact = force->pair ? force->pair_match("ice/contact", 0) : nullptr;
   if (!contact && output->thermo && output->thermo->lostbond == Thermo::ERROR) {
     output->thermo->lostbond = Thermo::IGNORE;
@@ -136,26 +156,89 @@ void IceBondBase::init_style()
 
   report_time_step();
 
-  // the per-bond state holds only what this style needs (a brittle lattice pays
-  // no memory for viscous values)
-  if (modify->find_fix(STATE_FIX_ID) < 0)
-    modify->add_fix(fmt::format("{} all ice/bond/state {}", STATE_FIX_ID, nvalues_needed));
-  state = find_state(modify);
-  if (!state)
-    error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond state",
-               style_name, STATE_FIX_ID);
-  if (state->nvalues < nvalues_needed)
+  // the store: made again after read_restart (it then reads the atoms' values), or
+  // by this style if another command deleted it
+  if (store_from_restart || !find_store(modify)) {
+    const int nvalues = find_store(modify) ? MAX(find_store(modify)->values_per_bond(), nvalues_needed)
+                                           : nvalues_needed;
+    modify->add_fix(fmt::format("{} all ice/bond/state {}", FixIceBondState::ID, nvalues));
+    store_from_restart = false;
+  }
+  store = find_store(modify);
+  if (!store)
+    error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond store",
+               style_name, FixIceBondState::ID);
+  if (store->values_per_bond() < nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
                "created with {} by an earlier bond style of this input: switching from "
                "ice/brittle to ice/viscoelastic between runs is not supported (write a "
                "restart file and read it in a new input)",
-               style_name, nvalues_needed, STATE_FIX_ID, state->nvalues);
+               style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond());
 
   // with contacts between fragments, broken bonds whose atoms separate are handed over
-  state->handover = contact ? 1 : 0;
-  state->handover_factor = handover_factor;
-  state->contact_cutsq = contact ? force->pair->cutsq : nullptr;
+  const int ihandover = modify->find_fix(FixIceHandover::ID);
+  if (contact) {
+    if (ihandover < 0) modify->add_fix(fmt::format("{} all ice/handover", FixIceHandover::ID));
+    handover = dynamic_cast<FixIceHandover *>(modify->fix[modify->find_fix(FixIceHandover::ID)]);
+    if (!handover)
+      error->all(FLERR, "Bond style {}: fix ID {} is reserved for the hand-over to contacts", style_name,
+                 FixIceHandover::ID);
+    handover->configure(store, handover_factor, force->pair->cutsq);
+  } else {
+    if (ihandover >= 0) modify->delete_fix(FixIceHandover::ID);
+    handover = nullptr;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   at each neighbour-list build: an intact bond whose partner is beyond the
+   ghost cutoff (LAMMPS would drop it from the bond list silently, with
+   lost/bond ignore), and a spring stretched beyond any elastic ice element:
+   the run has gone unstable; stop with the likely cause, not with NaN
+------------------------------------------------------------------------- */
+
+void IceBondBase::check_bonds()
+{
+  tagint *tag = atom->tag;
+  int *num_bond = atom->num_bond;
+  tagint **bond_atom = atom->bond_atom;
+  int **bond_type = atom->bond_type;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < num_bond[i]; m++) {
+      if (bond_type[i][m] <= 0 || atom->map(bond_atom[i][m]) >= 0) continue;
+      const double *v = store->find(i, bond_atom[i][m]);
+      const bool broken = v && v[FixIceBondState::STATUS] >= FixIceBondState::BROKEN;
+      if (!broken || handover)
+        error->one(FLERR,
+                   "Bond style {}: the atoms of {} bond {}-{} are farther apart than the "
+                   "ghost-atom cutoff; increase it with comm_modify cutoff (with pair ice/contact "
+                   "above handover x r0 + skin), or the time step is too large and the lattice blew up",
+                   style_name, broken ? "broken" : "intact", tag[i], bond_atom[i][m]);
+    }
+
+  if (!check_stretch) return;
+  const int nbondlist = neighbor->nbondlist;
+  int **bondlist = neighbor->bondlist;
+  double **x = atom->x;
+  const double *r0 = store->r0_list();
+  const unsigned char *status = store->status_list();
+  for (int n = 0; n < nbondlist; n++) {
+    if (status[n] != FixIceBondState::INTACT || bondlist[n][2] <= 0) continue;
+    const int i1 = bondlist[n][0], i2 = bondlist[n][1];
+    const double delx = x[i1][0] - x[i2][0];
+    const double dely = x[i1][1] - x[i2][1];
+    const double delz = x[i1][2] - x[i2][2];
+    const double r = sqrt(delx * delx + dely * dely + delz * delz);
+    const double stretch = fabs(r - r0[n]);
+    if (!(stretch <= BLOWUP * r0[n] + BLOWUP_ABS))
+      error->one(FLERR,
+                 "Bond style {}: intact bond {}-{} is {} long, stretched by {:.3g} "
+                 "times its rest length, at step {}: the run has gone unstable. The likely cause is a "
+                 "time step above the critical one (see the bond style's 'critical time step' line "
+                 "at setup): reduce the timestep, or raise the node masses or lower the stiffness",
+                 style_name, tag[i1], tag[i2], r, stretch / MAX(r0[n], 1e-300), update->ntimestep);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -192,19 +275,24 @@ void IceBondBase::report_time_step()
   }
 }
 
-double *IceBondBase::bond_state(int i, int j) const
+double *IceBondBase::bond_values(int i, int j) const
 {
-  if (!state) return nullptr;
-  double *s = state->find(i, atom->tag[j]);
-  if (!s) s = state->find(j, atom->tag[i]);
+  if (!store) return nullptr;
+  double *s = store->find(i, atom->tag[j]);
+  if (!s) s = store->find(j, atom->tag[i]);
   return s;
+}
+
+IceLattice::ArgParser IceBondBase::coeff_parser() const
+{
+  return IceLattice::ArgParser(lmp, fmt::format("Bond_coeff {}", style_name));
 }
 
 void IceBondBase::check_type_range(const char *typestr, int &ilo, int &ihi)
 {
   const std::string t(typestr);
-  if (!t.empty() && t.find_first_not_of("0123456789") == std::string::npos) {
-    const long type = strtol(typestr, nullptr, 10);
+  if (utils::is_integer(t)) {
+    const int type = utils::inumeric(FLERR, t.c_str(), false, lmp);
     if (type < 1 || type > atom->nbondtypes)
       error->all(FLERR, "Bond_coeff {}: bond type {} does not exist (the box has bond types 1-{})",
                  style_name, typestr, atom->nbondtypes);
@@ -212,48 +300,7 @@ void IceBondBase::check_type_range(const char *typestr, int &ilo, int &ihi)
   utils::bounds(FLERR, typestr, 1, atom->nbondtypes, ilo, ihi, error);
 }
 
-static bool parse_double(const char *arg, double &value)
-{
-  if (!arg || !*arg) return false;
-  char *end = nullptr;
-  value = strtod(arg, &end);
-  return end && *end == '\0' && !std::isnan(value);
-}
-
-double IceBondBase::parse_nonneg(const char *what, const char *arg)
-{
-  double value;
-  if (!parse_double(arg, value) || std::isinf(value))
-    error->all(FLERR, "Bond_coeff {}: {} must be a number, got '{}'", style_name, what, arg);
-  if (value < 0.0)
-    error->all(FLERR, "Bond_coeff {}: {} must be >= 0, got {}", style_name, what, arg);
-  return value;
-}
-
-double IceBondBase::parse_positive(const char *what, const char *arg)
-{
-  double value;
-  if (!parse_double(arg, value) || std::isinf(value))
-    error->all(FLERR, "Bond_coeff {}: {} must be a number, got '{}'", style_name, what, arg);
-  if (value <= 0.0)
-    error->all(FLERR, "Bond_coeff {}: {} must be > 0, got {}", style_name, what, arg);
-  return value;
-}
-
-double IceBondBase::parse_strength(const char *arg)
-{
-  const std::string s(arg);
-  if (s == "inf" || s == "INF" || s == "Inf" || s == "infinity")
-    return std::numeric_limits<double>::infinity();
-  double value;
-  if (!parse_double(arg, value))
-    error->all(FLERR, "Bond_coeff {}: Ft must be a number (N) or 'inf', got '{}'", style_name, arg);
-  if (value < 0.0)
-    error->all(FLERR, "Bond_coeff {}: Ft must be >= 0 or 'inf', got {}", style_name, arg);
-  return value;
-}
-
-void IceBondBase::bad_count(int narg, int nwant, const char *form)
+void IceBondBase::check_coeff_count(int narg, int nwant, const char *form)
 {
   if (narg != nwant)
     error->all(FLERR, "Illegal bond_coeff command for bond style {}: expected '{}', got {} argument(s)",

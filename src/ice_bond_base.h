@@ -6,17 +6,30 @@
 #ifndef LMP_ICE_BOND_BASE_H
 #define LMP_ICE_BOND_BASE_H
 
+#include "atom.h"
 #include "bond.h"
+#include "fix_ice_bond_state.h"
+#include "fix_ice_handover.h"
+#include "force.h"
+#include "ice_args.h"
+#include "neighbor.h"
+
+#include <cmath>
 
 namespace LAMMPS_NS {
 
-class FixIceBondState;
-
-// What the IceLattice bond styles share: the per-bond state fix, the parsing of
-// coefficients, and the lookup of one bond's state for single().
+// What the IceLattice bond styles share: the bond loop, the per-bond store, the
+// hand-over to contacts, the checks of each neighbour-list build, the critical time
+// step, the bond_style keywords and the parsing of coefficients. A bond style adds
+// its force law: a class with
+//   static constexpr bool VELOCITY;    // the law needs dr/dt
+//   double force(int n, int type, double r, double rdot, double &energy) const;
+// returning the force of bond-list entry n at length r (tension positive) and the
+// energy stored in it, breaking the bond (store->set(n, STATUS, BROKEN)) by its rule;
+// and calls bond_loop(law) from compute().
 class IceBondBase : public Bond {
  public:
-  IceBondBase(class LAMMPS *);
+  IceBondBase(class LAMMPS *, const char *style, int nvalues);
   ~IceBondBase() override;
   void init_style() override;
   void settings(int, char **) override;
@@ -24,26 +37,27 @@ class IceBondBase : public Bond {
   void read_restart_settings(FILE *) override;
   double equilibrium_distance(int) override { return 0.0; }
 
-  // ID of the fix that holds the per-bond state of all IceLattice bond styles
-  static constexpr const char *STATE_FIX_ID = "ICE_BOND_STATE";
-  // values per bond: r0 and status (ice/brittle), then delta_v, delta_v_old,
-  // rate_w, rate_w_old (ice/viscoelastic)
-  static constexpr int NVALUES_BRITTLE = 2;
-  static constexpr int NVALUES = 6;
-
-  FixIceBondState *state;
-  // the per-bond state fix of this LAMMPS instance, or nullptr before the first run
-  static FixIceBondState *find_state(class Modify *modify);
+  // the per-bond store of this LAMMPS instance, or nullptr
+  static FixIceBondState *find_store(class Modify *modify);
   int tally_energy;    // 1: tally dissipated energy (set by compute ice/energy)
 
  protected:
-  const char *style_name;    // for error messages
-  int nvalues_needed;        // values per bond this style keeps (NVALUES_BRITTLE or NVALUES)
-  bool needs_ghost_velocity;    // set by the style's init_style() before calling ours
-  bigint laststep;              // the step of the last force computation (-1: none yet)
-  double lastdt;                // and the time step it advanced the state by
-  double handover_factor;       // bond_style keyword handover: a broken bond's atoms this
-                                // many r0 apart (and beyond contact) go to pair ice/contact
+  const char *style_name;    // for messages
+  int nvalues_needed;        // values per bond this style keeps in the store
+  FixIceBondState *store;
+  FixIceHandover *handover;    // while a pair ice/contact exists, else nullptr
+  // an intact element stretched or compressed by more than 10 r0 means the run blew
+  // up (set by ice/brittle; a visco-elastic element may creep that far)
+  bool check_stretch;
+  bool needs_ghost_velocity;   // set by the style's init_style() before calling ours
+  bool store_from_restart;     // the store was made before read_restart read the atoms
+  bigint laststep;             // the step of the last force computation (-1: none yet)
+  double lastdt;               // and the time step it advanced the state by
+  double handover_factor;      // bond_style keyword handover
+
+  // the bond loop, once for every law: geometry, the law's force, the hand-over of
+  // broken bonds that carry no force, the force on both atoms, energy and virial
+  template <class Law> void bond_loop(const Law &law);
 
   // further bond_style keywords of one style: reset them to their defaults;
   // parse one (return false for a keyword the style does not know)
@@ -51,23 +65,96 @@ class IceBondBase : public Bond {
   virtual bool parse_keyword(const char * /*name*/, const char * /*value*/) { return false; }
   virtual const char *allowed_keywords() const { return "handover F"; }
 
-  // a force computation for a new step advances the state by dt; a second one
-  // for the same step (the setup of a following run, or after read_restart)
-  // repeats it from the same start. The first ever advances by 0 (the state at
-  // the start of the first run). Returns the time step to advance by.
+  // a force computation for a new step advances the state by dt; a second one for
+  // the same step (the setup of a following run, or after read_restart) repeats it
+  // from the same start; the first ever advances by 0. Returns the time step.
   double step_dt(bool &newstep);
   void write_step(FILE *fp);
   void read_step(FILE *fp);
 
-  double *bond_state(int i, int j) const;    // state of the bond i-j, or nullptr
+  double *bond_values(int i, int j) const;    // the stored values of bond i-j, or nullptr
   virtual double stiffness(int type) const = 0;    // spring constant of a bond type
+  void make_store();
+  void check_bonds();    // at each neighbour-list build
   void report_time_step();
+  IceLattice::ArgParser coeff_parser() const;
+  void check_coeff_count(int narg, int nwant, const char *form);
   void check_type_range(const char *typestr, int &ilo, int &ihi);
-  double parse_nonneg(const char *what, const char *arg);
-  double parse_positive(const char *what, const char *arg);
-  double parse_strength(const char *arg);
-  void bad_count(int narg, int nwant, const char *form);
+
+ private:
+  template <class Law, int EVFLAG, int NEWTON_BOND> void bond_loop_for(const Law &law);
 };
+
+template <class Law> void IceBondBase::bond_loop(const Law &law)
+{
+  if (neighbor->ago == 0) check_bonds();
+  if (evflag) {
+    if (force->newton_bond) bond_loop_for<Law, 1, 1>(law);
+    else bond_loop_for<Law, 1, 0>(law);
+  } else {
+    if (force->newton_bond) bond_loop_for<Law, 0, 1>(law);
+    else bond_loop_for<Law, 0, 0>(law);
+  }
+}
+
+template <class Law, int EVFLAG, int NEWTON_BOND> void IceBondBase::bond_loop_for(const Law &law)
+{
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  // LAMMPS allocates its per-atom and bond-list arrays contiguously: x[i][d] == xx[3*i+d]
+  const double *__restrict const xx = atom->x[0];
+  const double *__restrict const vv = atom->v[0];
+  double *__restrict const ff = atom->f[0];
+  const int *__restrict const bondlist = neighbor->bondlist[0];
+  const int *const atype = atom->type;
+  FixIceHandover *const to_contacts = handover;
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int i1 = bondlist[3 * n];
+    const int i2 = bondlist[3 * n + 1];
+    const int type = bondlist[3 * n + 2];
+    if (type <= 0) continue;    // bond turned off by another command
+
+    const double *const x1 = xx + 3 * i1;
+    const double *const x2 = xx + 3 * i2;
+    const double delx = x1[0] - x2[0];
+    const double dely = x1[1] - x2[1];
+    const double delz = x1[2] - x2[2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double r = sqrt(rsq);
+    // 1/r as r/r^2: the division runs beside the square root, not after it;
+    // coincident nodes (closer than 1e-150): no direction, no force
+    const double rinv = (rsq > 1e-300) ? r * (1.0 / rsq) : 0.0;
+    double rdot = 0.0;    // dr/dt = (x1 - x2).(v1 - v2) / r
+    if (Law::VELOCITY) {
+      const double *const v1 = vv + 3 * i1;
+      const double *const v2 = vv + 3 * i2;
+      rdot = rinv * (delx * (v1[0] - v2[0]) + dely * (v1[1] - v2[1]) + delz * (v1[2] - v2[2]));
+    }
+
+    double energy = 0.0;
+    const double fs = law.force(n, type, r, rdot, energy);    // tension positive
+
+    // a bond that carries no force may be a broken one whose atoms are far apart
+    if (to_contacts && fs == 0.0) to_contacts->consider(n, r * r, atype[i1], atype[i2]);
+
+    // tension pulls the atoms together: f1 = -fs (x1 - x2) / r = -f2
+    const double fbond = fs * rinv;
+    if (NEWTON_BOND || i1 < nlocal) {
+      double *const f1 = ff + 3 * i1;
+      f1[0] -= delx * fbond;
+      f1[1] -= dely * fbond;
+      f1[2] -= delz * fbond;
+    }
+    if (NEWTON_BOND || i2 < nlocal) {
+      double *const f2 = ff + 3 * i2;
+      f2[0] += delx * fbond;
+      f2[1] += dely * fbond;
+      f2[2] += delz * fbond;
+    }
+    if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, energy, -fbond, delx, dely, delz);
+  }
+}
 
 }    // namespace LAMMPS_NS
 

@@ -12,6 +12,7 @@ PairStyle(ice/contact,PairIceContact);
 #ifndef LMP_PAIR_ICE_CONTACT_H
 #define LMP_PAIR_ICE_CONTACT_H
 
+#include "ice_contact.h"
 #include "pair.h"
 
 namespace LAMMPS_NS {
@@ -27,17 +28,15 @@ class PairIceContact : public Pair {
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
+
   double single(int, int, int, int, double, double, double, double &) override;
   void reset_dt() override;
 
   // coefficients of one pair of atom types
   struct Contact {
-    double kn;     // normal spring (N/m)
-    double damp;   // normal dashpot C (N s/m)
-    double mu;     // Coulomb friction coefficient
-    double kt;     // tangential spring (N/m); 0: no tangential force
-    double d;      // contact distance, sum of the two radii (m)
-    double dsq;    // d^2
+    IceLattice::ContactCoeff law;
+    double d = 0.0;      // contact distance, sum of the two radii
+    double dsq = 0.0;    // d^2
   };
 
  protected:
@@ -45,7 +44,8 @@ class PairIceContact : public Pair {
   double dt;
   double dissipated[2];       // this rank: [0] normal dashpot, [1] friction slip (J)
   class FixNeighHistory *fix_history;
-  std::string history_id;     // ID of the FixNeighHistory (the tangential springs)
+  std::string history_id;
+  bool limit_damping;         // pair_style keyword: clip the normal force at 0     // ID of the FixNeighHistory (the tangential springs)
 
   void allocate();
   double *find_history(int, int, double &sign);

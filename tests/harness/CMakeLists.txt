@@ -5,7 +5,7 @@
 # Debian source package fetched into the cache); only our YAML files live here.
 # How the styles get registered (see README.md):
 #   LAMMPS 29 Sep 2021 (lmp_ice build): the harness is linked with the style objects and
-#     with src/main_clear.cpp (Input::clear re-registers them); the YAML pre_commands
+#     with glue/main_clear.cpp (Input::clear re-registers them); the YAML pre_commands
 #     start with `clear`, so every LAMMPS instance the harness creates has them.
 #   ICELATTICE_TEST_LMP (LAMMPS 4 Feb 2025): linked with that LAMMPS's liblammps only;
 #     LAMMPS_PLUGIN_PATH makes every new instance and every `clear` load the plugin.
@@ -28,7 +28,7 @@ if(ICELATTICE_TEST_LMP)
   set(_env "LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:icelatticeplugin>")
 elseif(ICELATTICE_COMM_2021)
   set(_lammps_lib "${LAMMPS_LIBRARY}")
-  set(_ice_src ${CMAKE_SOURCE_DIR}/src/main_clear.cpp $<TARGET_OBJECTS:icelattice_styles>)
+  set(_ice_src ${CMAKE_SOURCE_DIR}/glue/main_clear.cpp $<TARGET_OBJECTS:icelattice_styles>)
   set(_env "")
 else()
   message(STATUS "IceLattice: bond harness tests only for LAMMPS 29 Sep 2021 or with ICELATTICE_TEST_LMP")

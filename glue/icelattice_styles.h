@@ -16,7 +16,9 @@
 #include "compute_ice_energy.h"
 #include "fix_ice_bond_state.h"
 #include "fix_ice_buoyancy.h"
+#include "fix_ice_contact_history.h"
 #include "fix_ice_drive.h"
+#include "fix_ice_handover.h"
 #include "fix_ice_indenter.h"
 #include "pair_ice_contact.h"
 
@@ -29,6 +31,8 @@
            "spring in series with a Glen's-law dashpot")                                     \
   ICE_PAIR("ice/contact", LAMMPS_NS::PairIceContact, "contacts of unbonded nodes: spring, dashpot, friction") \
   ICE_FIX("ice/bond/state", LAMMPS_NS::FixIceBondState, "per-bond state of ice bonds")     \
+  ICE_FIX("ice/handover", LAMMPS_NS::FixIceHandover, "hand-over of broken bonds to contacts") \
+  ICE_FIX("ICE_CONTACT_HISTORY", LAMMPS_NS::FixIceContactHistory, "contact history of pair ice/contact") \
   ICE_FIX("ice/indenter", LAMMPS_NS::FixIceIndenter, "rigid segment pushing ice nodes")     \
   ICE_FIX("ice/drive", LAMMPS_NS::FixIceDrive, "driven boundary with reaction force")      \
   ICE_FIX("ice/buoyancy", LAMMPS_NS::FixIceBuoyancy, "buoyancy and drag below a water line") \

@@ -27,6 +27,15 @@ template <class C> inline void reverse_comm(LAMMPS_NS::Comm *comm, C *client)
 #endif
 }
 
+template <class F> inline void reverse_comm_fix(LAMMPS_NS::Comm *comm, F *fix, int size)
+{
+#ifdef ICELATTICE_COMM_2021
+  comm->reverse_comm_fix(fix, size);
+#else
+  comm->reverse_comm(fix, size);
+#endif
+}
+
 // a half neighbour list of a pair style (instance: its instance_me), with
 // neighbour history (FixNeighHistory)
 template <class P>

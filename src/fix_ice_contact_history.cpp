@@ -1,0 +1,39 @@
+/* ----------------------------------------------------------------------
+   IceLattice - lattice models of ice failure for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-or-later
+------------------------------------------------------------------------- */
+
+#include "fix_ice_contact_history.h"
+
+#include "comm.h"
+#include "pair.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+FixIceContactHistory::FixIceContactHistory(LAMMPS *lmp, int narg, char **arg) :
+    FixNeighHistory(lmp, narg, arg), has_restored(false)
+{
+  restored[0] = restored[1] = 0.0;
+}
+
+void FixIceContactHistory::write_restart(FILE *fp)
+{
+  if (update->whichflag != 0) pre_exchange();
+  double mine[2] = {0.0, 0.0}, all[2];
+  if (pair && pair->pvector) mine[0] = pair->pvector[0], mine[1] = pair->pvector[1];
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    int size = 2 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(all, sizeof(double), 2, fp);
+  }
+}
+
+void FixIceContactHistory::restart(char *buf)
+{
+  auto list = (double *) buf;
+  restored[0] = list[0];
+  restored[1] = list[1];
+  has_restored = true;
+}
