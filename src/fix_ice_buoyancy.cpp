@@ -28,6 +28,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "ice_args.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
@@ -40,15 +41,6 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static constexpr double PI = 3.14159265358979323846;
-
-static double read_number(LAMMPS *lmp, const char *what, const char *arg)
-{
-  char *end = nullptr;
-  const double v = strtod(arg, &end);
-  if (!end || end == arg || *end != '\0' || !std::isfinite(v))
-    lmp->error->all(FLERR, "Fix ice/buoyancy: {} must be a number, got '{}'", what, arg);
-  return v;
-}
 
 /* submerged fraction f and potential P (length units, P' = f) of a disk
    (2-D) or sphere (3-D) of radius R whose centre is at depth d */
@@ -87,6 +79,7 @@ FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) :
                       "[radius R] [thickness H] [drag CL CQ] [g G]";
   if (narg < 9)
     error->all(FLERR, "Illegal fix ice/buoyancy command: expected '{}'", usage);
+  const IceLattice::ArgParser args(lmp, "Fix ice/buoyancy");
   bool have_level = false;
   int iarg = 3;
   while (iarg < narg) {
@@ -97,32 +90,32 @@ FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) :
                  need, usage);
     const char *val = arg[iarg + 1];
     if (key == "rho_w") {
-      rho_w = read_number(lmp, "rho_w", val);
+      rho_w = args.number("rho_w", val);
       if (rho_w <= 0.0) error->all(FLERR, "Fix ice/buoyancy: rho_w must be > 0, got {}", val);
     } else if (key == "level") {
-      level = read_number(lmp, "level", val);
+      level = args.number("level", val);
       have_level = true;
     } else if (key == "rho_ice") {
-      rho_ice = read_number(lmp, "rho_ice", val);
+      rho_ice = args.number("rho_ice", val);
       if (rho_ice <= 0.0) error->all(FLERR, "Fix ice/buoyancy: rho_ice must be > 0, got {}", val);
     } else if (key == "volume") {
-      volume = read_number(lmp, "volume", val);
+      volume = args.number("volume", val);
       if (volume <= 0.0) error->all(FLERR, "Fix ice/buoyancy: volume must be > 0, got {}", val);
     } else if (key == "radius") {
-      radius = read_number(lmp, "radius", val);
+      radius = args.number("radius", val);
       if (radius <= 0.0) error->all(FLERR, "Fix ice/buoyancy: radius must be > 0, got {}", val);
     } else if (key == "thickness") {
-      thickness = read_number(lmp, "thickness", val);
+      thickness = args.number("thickness", val);
       if (thickness <= 0.0)
         error->all(FLERR, "Fix ice/buoyancy: thickness must be > 0, got {}", val);
     } else if (key == "drag") {
-      cl = read_number(lmp, "drag CL", val);
-      cq = read_number(lmp, "drag CQ", arg[iarg + 2]);
+      cl = args.number("drag CL", val);
+      cq = args.number("drag CQ", arg[iarg + 2]);
       if (cl < 0.0 || cq < 0.0)
         error->all(FLERR, "Fix ice/buoyancy: drag CL and CQ must be >= 0, got {} {}", val,
                    arg[iarg + 2]);
     } else if (key == "g") {
-      gset = read_number(lmp, "g", val);
+      gset = args.number("g", val);
       if (gset <= 0.0) error->all(FLERR, "Fix ice/buoyancy: g must be > 0, got {}", val);
     } else {
       error->all(FLERR, "Fix ice/buoyancy: unknown keyword '{}' (expected '{}')", key, usage);

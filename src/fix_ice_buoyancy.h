@@ -48,7 +48,7 @@ class FixIceBuoyancy : public Fix {
   double *gvec;            // its acceleration vector (extract "gvec"), or nullptr
 
   double esum;             // buoyancy potential energy on this rank
-  double fsum[7];          // this rank: Fb, drag x y z, count, (unused), submerged volume
+  double fsum[7];          // this rank: Fb, drag x y z, count, drag dissipation, submerged volume
   double fall[7];
   double ediss;            // energy dissipated by drag on this rank, up to the current velocities
   double epending;         // dissipated in the first half-kick of the next step (F_d known)

@@ -21,6 +21,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "ice_args.h"
 #include "group.h"
 #include "modify.h"
 #include "update.h"
@@ -35,6 +36,7 @@ using namespace FixConst;
 FixIceDrive::FixIceDrive(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), tramp(0.0), elapsed(0.0), work(0.0), massgroup(0.0)
 {
+  const IceLattice::ArgParser args(lmp, "Fix ice/drive");
   const char *usage = "fix ID group ice/drive vx vy vz [ramp T] (velocities in m/s or NULL)";
   if (narg != 6 && narg != 8) error->all(FLERR, "Illegal fix ice/drive command: expected '{}'", usage);
   for (int d = 0; d < 3; d++) {
@@ -42,20 +44,17 @@ FixIceDrive::FixIceDrive(LAMMPS *lmp, int narg, char **arg) :
     driven[d] = strcmp(a, "NULL") != 0;
     vel[d] = 0.0;
     if (driven[d]) {
-      char *end = nullptr;
-      vel[d] = strtod(a, &end);
-      if (!end || *end != '\0' || !std::isfinite(vel[d]))
-        error->all(FLERR, "Fix ice/drive: velocity component {} must be a number or NULL, got '{}'",
-                   "xyz"[d], a);
+      if (!utils::is_double(a))
+        args.fail(fmt::format("velocity component {} must be a number or NULL, got '{}'", "xyz"[d], a));
+      vel[d] = args.number(fmt::format("velocity component {}", "xyz"[d]), a);
     }
   }
   if (narg == 8) {
     if (strcmp(arg[6], "ramp") != 0)
       error->all(FLERR, "Fix ice/drive: unknown keyword '{}' (expected '{}')", arg[6], usage);
-    char *end = nullptr;
-    tramp = strtod(arg[7], &end);
-    if (!end || *end != '\0' || !std::isfinite(tramp) || tramp < 0.0)
-      error->all(FLERR, "Fix ice/drive: ramp time must be a number >= 0 (s), got '{}'", arg[7]);
+    if (!utils::is_double(arg[7]) || !(atof(arg[7]) >= 0.0))
+      args.fail(fmt::format("ramp time must be a number >= 0 ({}), got '{}'", IceLattice::unit(lmp, "time"), arg[7]));
+    tramp = args.number("ramp time", arg[7], args.NONNEG);
   }
   if (!driven[0] && !driven[1] && !driven[2])
     error->all(FLERR, "Fix ice/drive: all velocity components are NULL: nothing to drive (use fix nve)");

@@ -52,13 +52,13 @@ struct MaxwellGlen {
 
   double k, B, n, dt;
   double p, dtinv;    // n = 3: p = B/(k dt); 1/dt
-  double weak_p;      // n = 3 and dt > 0: 0.9e8 p, step_warm()'s limit on w0^2; else -1
+  double w0sq_max;      // n = 3 and dt > 0: 0.9e8 p, step_warm()'s limit on w0^2; else -1
   double tol_d2;      // n = 3 and dt > 0: tol p / 3, step_warm()'s limit on d^2; else -1
   double p_fast;      // n = 3 and dt > 0: p; else 1 (step_warm() then never accepts)
 
   MaxwellGlen(double k_, double B_, double n_, double dt_, double tol = TOL_DEFAULT) :
       k(k_), B(B_), n(n_), dt(dt_), p(dt_ > 0.0 ? B_ / (k_ * dt_) : 0.0),
-      dtinv(dt_ > 0.0 ? 1.0 / dt_ : 0.0), weak_p((n_ == 3.0 && dt_ > 0.0) ? 0.9e8 * p : -1.0),
+      dtinv(dt_ > 0.0 ? 1.0 / dt_ : 0.0), w0sq_max((n_ == 3.0 && dt_ > 0.0) ? 0.9e8 * p : -1.0),
       tol_d2((n_ == 3.0 && dt_ > 0.0) ? tol * p / 3.0 : -1.0),
       p_fast((n_ == 3.0 && dt_ > 0.0) ? p : 1.0)
   {
@@ -89,7 +89,7 @@ struct MaxwellGlen {
   {
     const double w02 = w0 * w0;
     const double dginv = 1.0 / (3.0 * w02 + p_fast);    // 1/g'(w0): needs w0 only, starts early
-    const double thr = (w02 <= weak_p) ? tol_d2 : -1.0;
+    const double thr = (w02 <= w0sq_max) ? tol_d2 : -1.0;
     const double e = delta - dv_old;
     const double q = e * dtinv;
     const double w = (2.0 * w02 * w0 + q) * dginv;
