@@ -34,7 +34,7 @@ template <bool DASHPOT, bool TALLY> struct BrittleLaw {
   Store *store;
   double dt;
 
-  double force(int n, int type, double r, double rdot, double &energy) const
+  ICE_LAW_INLINE double force(int n, int type, double r, double rdot, double &energy) const
   {
     const BondIceBrittle::TypeCoeff &c = coeff[type];
     const double dr = r - r0[n];

@@ -44,7 +44,7 @@ struct MaxwellGlenLaw {
   Store *store;
   bool newstep, tally, tally_break;
 
-  double force(int n, int type, double r, double /*rdot*/, double &energy) const
+  ICE_LAW_INLINE double force(int n, int type, double r, double /*rdot*/, double &energy) const
   {
     const BondIceViscoelastic::TypeCoeff &c = coeff[type];
     const double delta = r - r0[n];    // elongation: spring plus dashpot

@@ -16,6 +16,16 @@
 
 #include <cmath>
 
+// A force law's force() must be inlined into the bond loop: the loop's cost is that of
+// a few floating-point operations per bond, and GCC leaves the visco-elastic law (its
+// Newton step) out of line, 1.3-1.4 x slower (bench/run_bond_bench.py). The one place
+// with compiler-specific code.
+#if defined(__GNUC__)
+#define ICE_LAW_INLINE inline __attribute__((always_inline))
+#else
+#define ICE_LAW_INLINE inline
+#endif
+
 namespace LAMMPS_NS {
 
 // What the IceLattice bond styles share: the bond loop, the per-bond store, the
