@@ -24,7 +24,8 @@ using namespace FixConst;
 FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), blocks(nullptr), nmax_rows(0), maxlist(0), first_block(nullptr),
     second_block(nullptr), partner_is_ghost_copy(nullptr), r0_by_entry(nullptr),
-    status_by_entry(nullptr), extra_by_entry(nullptr), extra_dirty(false)
+    status_by_entry(nullptr), extra_by_entry(nullptr), extra_dirty(false),
+    made_before_restart_atoms(false)
 {
   if (narg != 4)
     error->all(FLERR, "Illegal fix ice/bond/state command: expected 'fix {} all ice/bond/state nvalues'", ID);

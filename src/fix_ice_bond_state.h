@@ -75,6 +75,10 @@ class FixIceBondState : public Fix {
   int maxsize_restart() override;
 
   int values_per_bond() const { return nvalues; }
+  // made while read_restart reads the force fields, before it reads the atoms: the
+  // bond style makes the store again at init, and it then reads the atoms' values
+  void mark_made_before_restart_atoms() { made_before_restart_atoms = true; }
+  bool awaits_restart_atoms() const { return made_before_restart_atoms; }
 
   // per bond-list entry n, in bond-list order (hoist the pointers out of loops)
   const double *r0_list() const { return r0_by_entry; }
@@ -133,6 +137,7 @@ class FixIceBondState : public Fix {
   unsigned char *status_by_entry;
   double *extra_by_entry;
   bool extra_dirty;    // extra_by_entry holds values the blocks do not have yet
+  bool made_before_restart_atoms;
 
   int attach(int i, int m, tagint jtag);
   void map_bondlist();

@@ -26,7 +26,7 @@ static constexpr double BLOWUP = 10.0, BLOWUP_ABS = 1e-6;
 
 IceBondBase::IceBondBase(LAMMPS *lmp, const char *style, int nvalues) :
     Bond(lmp), tally_energy(0), style_name(style), nvalues_needed(nvalues), store(nullptr),
-    handover(nullptr), check_stretch(false), needs_ghost_velocity(false), store_from_restart(false), laststep(-1),
+    handover(nullptr), check_stretch(false), needs_ghost_velocity(false), laststep(-1),
     lastdt(0.0), handover_factor(FixIceHandover::FACTOR_DEFAULT)
 {
   if (lmp->citeme) lmp->citeme->add(IceLattice::CITE_SAYED_TIMCO);
@@ -86,7 +86,7 @@ void IceBondBase::read_restart_settings(FILE *fp)
   MPI_Bcast(&handover_factor, 1, MPI_DOUBLE, 0, world);
   // read_restart makes the bond style before it reads the atoms: the store made by the
   // constructor is made again at init, when the atoms' stored values are there
-  store_from_restart = true;
+  if (store) store->mark_made_before_restart_atoms();
 }
 
 FixIceBondState *IceBondBase::find_store(Modify *modify)
@@ -158,11 +158,10 @@ void IceBondBase::init_style()
 
   // the store: made again after read_restart (it then reads the atoms' values), or
   // by this style if another command deleted it
-  if (store_from_restart || !find_store(modify)) {
-    const int nvalues = find_store(modify) ? MAX(find_store(modify)->values_per_bond(), nvalues_needed)
-                                           : nvalues_needed;
+  store = find_store(modify);
+  if (!store || store->awaits_restart_atoms()) {
+    const int nvalues = store ? MAX(store->values_per_bond(), nvalues_needed) : nvalues_needed;
     modify->add_fix(fmt::format("{} all ice/bond/state {}", FixIceBondState::ID, nvalues));
-    store_from_restart = false;
   }
   store = find_store(modify);
   if (!store)

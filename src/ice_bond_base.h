@@ -60,7 +60,6 @@ class IceBondBase : public Bond {
   // up (set by ice/brittle; a visco-elastic element may creep that far)
   bool check_stretch;
   bool needs_ghost_velocity;   // set by the style's init_style() before calling ours
-  bool store_from_restart;     // the store was made before read_restart read the atoms
   bigint laststep;             // the step of the last force computation (-1: none yet)
   double lastdt;               // and the time step it advanced the state by
   double handover_factor;      // bond_style keyword handover
