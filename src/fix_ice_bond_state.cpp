@@ -61,6 +61,11 @@ FixIceBondState::~FixIceBondState()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(blocks);
+  free_lists();
+}
+
+void FixIceBondState::free_lists()
+{
   memory->destroy(first_block);
   memory->destroy(second_block);
   memory->destroy(r0_by_entry);
@@ -103,7 +108,6 @@ void FixIceBondState::set_slots(int want)
     for (int s = 0; s < MIN(nslot, oldnslot); s++) std::copy(o + s * stride, o + (s + 1) * stride, blocks[i] + s * stride);
     std::copy(o + oldnslot * stride, o + oldwidth, blocks[i] + nslot * stride);
   }
-  maxlist = 0;    // the bond-list map is rebuilt at the next build
 }
 
 // before atoms migrate: the blocks get the current values
@@ -210,12 +214,7 @@ void FixIceBondState::map_bondlist()
   int **bondlist = neighbor->bondlist;
   if (nbondlist > maxlist) {
     maxlist = nbondlist;
-    memory->destroy(first_block);
-    memory->destroy(second_block);
-    memory->destroy(r0_by_entry);
-    memory->destroy(status_by_entry);
-    memory->destroy(partner_is_ghost_copy);
-    memory->destroy(extra_by_entry);
+    free_lists();
     memory->create(first_block, maxlist, "ice/bond/state:first_block");
     memory->create(second_block, maxlist, "ice/bond/state:second_block");
     memory->create(r0_by_entry, maxlist, "ice/bond/state:r0");

@@ -142,6 +142,7 @@ class FixIceBondState : public Fix {
   int attach(int i, int m, tagint jtag);
   void map_bondlist();
   void set_slots(int n);
+  void free_lists();
 };
 
 }    // namespace LAMMPS_NS

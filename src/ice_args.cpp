@@ -35,49 +35,34 @@ void ArgParser::fail(const std::string &message) const
 
 double ArgParser::number(const std::string &what, const char *arg, Range range) const
 {
-  const std::string text = arg ? arg : "";
-  if (!utils::is_double(text)) fail(fmt::format("{} must be a number, got '{}'", what, text));
-  const double value = utils::numeric(FLERR, text.c_str(), false, lmp);
-  if (!std::isfinite(value))
-    fail(fmt::format("{} must be a number within the range of double precision, got '{}'", what, text));
-  check_range(what, arg, value, range);
-  return value;
+  return read(what, arg, range, false);
 }
 
 double ArgParser::number_or_inf(const std::string &what, const char *arg, Range range) const
 {
+  return read(what, arg, range, true);
+}
+
+double ArgParser::read(const std::string &what, const char *arg, Range range, bool inf_allowed) const
+{
   const std::string text = arg ? arg : "";
-  if (text == "inf" || text == "INF" || text == "Inf" || text == "infinity")
+  if (inf_allowed && (text == "inf" || text == "INF" || text == "Inf" || text == "infinity"))
     return std::numeric_limits<double>::infinity();
-  if (!utils::is_double(text)) fail(fmt::format("{} must be a number or 'inf', got '{}'", what, text));
+  const char *alternative = inf_allowed ? " or 'inf'" : "";
+  if (!utils::is_double(text)) fail(fmt::format("{} must be a number{}, got '{}'", what, alternative, text));
   const double value = utils::numeric(FLERR, text.c_str(), false, lmp);
   if (!std::isfinite(value))
-    fail(fmt::format("{} must be a number within the range of double precision or 'inf', got '{}'", what, text));
-  check_range(what, arg, value, range);
+    fail(fmt::format("{} must be a number within the range of double precision{}, got '{}'", what,
+                     alternative, text));
+  if (range == NONNEG && value < 0.0) fail(fmt::format("{} must be >= 0, got {}", what, text));
+  if (range == POSITIVE && value <= 0.0) fail(fmt::format("{} must be > 0, got {}", what, text));
   return value;
-}
-
-int ArgParser::integer(const std::string &what, const char *arg, int lo) const
-{
-  const std::string text = arg ? arg : "";
-  if (!utils::is_integer(text)) fail(fmt::format("{} must be an integer, got '{}'", what, text));
-  const int value = utils::inumeric(FLERR, text.c_str(), false, lmp);
-  if (value < lo) fail(fmt::format("{} must be >= {}, got {}", what, lo, text));
-  return value;
-}
-
-void ArgParser::check_range(const std::string &what, const char *arg, double value, Range range) const
-{
-  if (range == NONNEG && value < 0.0) fail(fmt::format("{} must be >= 0, got {}", what, arg));
-  if (range == POSITIVE && value <= 0.0) fail(fmt::format("{} must be > 0, got {}", what, arg));
 }
 
 std::string unit(LAMMPS *lmp, const std::string &quantity)
 {
   static const std::map<std::string, std::string> si = {
-      {"force", "N"},          {"stiffness", "N/m"}, {"damping", "N s/m"}, {"distance", "m"},
-      {"velocity", "m/s"},     {"time", "s"},        {"density", "kg/m^3"}, {"volume", "m^3"},
-      {"acceleration", "m/s^2"}, {"energy", "J"}};
+      {"stiffness", "N/m"}, {"damping", "N s/m"}, {"distance", "m"}, {"time", "s"}};
   if (lmp->update->unit_style && std::string(lmp->update->unit_style) == "si") {
     const auto it = si.find(quantity);
     if (it != si.end()) return it->second;

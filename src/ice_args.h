@@ -27,15 +27,12 @@ class ArgParser {
   double number(const std::string &what, const char *arg, Range range = ANY) const;
   // the same, or infinity for 'inf' (an unbreakable element, no limit)
   double number_or_inf(const std::string &what, const char *arg, Range range = NONNEG) const;
-  // an integer >= lo
-  int integer(const std::string &what, const char *arg, int lo) const;
   [[noreturn]] void fail(const std::string &message) const;
-  const std::string &name() const { return command; }
 
  private:
   LAMMPS_NS::LAMMPS *lmp;
   std::string command;
-  void check_range(const std::string &what, const char *arg, double value, Range range) const;
+  double read(const std::string &what, const char *arg, Range range, bool inf_allowed) const;
 };
 
 // the citation entry of the styles (LAMMPS's citeme, printed once per run)

@@ -159,14 +159,10 @@ void IceBondBase::init_style()
   // the store: made again after read_restart (it then reads the atoms' values), or
   // by this style if another command deleted it
   store = find_store(modify);
-  if (!store || store->awaits_restart_atoms()) {
-    const int nvalues = store ? MAX(store->values_per_bond(), nvalues_needed) : nvalues_needed;
-    modify->add_fix(fmt::format("{} all ice/bond/state {}", FixIceBondState::ID, nvalues));
-  }
-  store = find_store(modify);
-  if (!store)
-    error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond store",
-               style_name, FixIceBondState::ID);
+  if (store && store->awaits_restart_atoms())
+    modify->add_fix(fmt::format("{} all ice/bond/state {}", FixIceBondState::ID,
+                                MAX(store->values_per_bond(), nvalues_needed)));
+  make_store();
   if (store->values_per_bond() < nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "

@@ -402,9 +402,9 @@ double PairIceContact::single(int i, int j, int itype, int jtype, double rsq, do
   const double xi2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
 
   svector[0] = cf.fn;
-  svector[1] = sqrt(cf.f[0] * cf.f[0] + cf.f[1] * cf.f[1] + cf.f[2] * cf.f[2] - cf.fn * cf.fn > 0.0
-                        ? cf.f[0] * cf.f[0] + cf.f[1] * cf.f[1] + cf.f[2] * cf.f[2] - cf.fn * cf.fn
-                        : 0.0);
+  double ft2 = 0.0;    // the tangential part of the force
+  for (int k = 0; k < 3; k++) ft2 += (cf.f[k] - cf.fn * n[k]) * (cf.f[k] - cf.fn * n[k]);
+  svector[1] = sqrt(ft2);
   svector[2] = delta;
   svector[3] = sqrt(xi2);
   return cf.spring_energy;
