@@ -36,6 +36,15 @@ template <class F> inline void reverse_comm_fix(LAMMPS_NS::Comm *comm, F *fix, i
 #endif
 }
 
+template <class F> inline void forward_comm_fix(LAMMPS_NS::Comm *comm, F *fix, int size)
+{
+#ifdef ICELATTICE_COMM_2021
+  comm->forward_comm_fix(fix, size);
+#else
+  comm->forward_comm(fix, size);
+#endif
+}
+
 // a half neighbour list of a pair style (instance: its instance_me), with
 // neighbour history (FixNeighHistory)
 template <class P>

@@ -16,10 +16,12 @@
 #include "compute_ice_energy.h"
 #include "fix_ice_bond_state.h"
 #include "fix_ice_buoyancy.h"
+#include "fix_ice_clear.h"
 #include "fix_ice_contact_history.h"
 #include "fix_ice_drive.h"
 #include "fix_ice_handover.h"
 #include "fix_ice_indenter.h"
+#include "fix_ice_water.h"
 #include "pair_ice_contact.h"
 
 #include "pair.h"
@@ -36,6 +38,8 @@
   ICE_FIX("ice/indenter", LAMMPS_NS::FixIceIndenter, "rigid segment pushing ice nodes")     \
   ICE_FIX("ice/drive", LAMMPS_NS::FixIceDrive, "driven boundary with reaction force")      \
   ICE_FIX("ice/buoyancy", LAMMPS_NS::FixIceBuoyancy, "buoyancy and drag below a water line") \
+  ICE_FIX("ice/water", LAMMPS_NS::FixIceWater, "water drag on a plan-view sheet")         \
+  ICE_FIX("ice/clear", LAMMPS_NS::FixIceClear, "crushed ice leaves the model at a structure") \
   ICE_COMPUTE("ice/cracks", LAMMPS_NS::ComputeIceCracks, "broken bonds and crack length")      \
   ICE_COMPUTE("ice/cracks/atom", LAMMPS_NS::ComputeIceCracksAtom, "broken bonds per atom")    \
   ICE_COMPUTE("ice/energy", LAMMPS_NS::ComputeIceEnergy, "energy dissipated by ice bonds")

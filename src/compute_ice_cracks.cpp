@@ -78,13 +78,17 @@ void ComputeIceCracks::compute_vector()
     }
   }
   // bonds removed at the hand-over to contacts: half of each with each of its atoms
-  if (state)
+  if (state) {
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
       const double *acc = state->accumulators(i);
       local[0] += 0.5 * acc[FixIceBondState::N_REMOVED];
       local[1] += acc[FixIceBondState::L_REMOVED];
     }
+    // and those of the nodes fix ice/clear took out of the model
+    local[0] += 0.5 * state->departed()[FixIceBondState::N_REMOVED];
+    local[1] += state->departed()[FixIceBondState::L_REMOVED];
+  }
   MPI_Allreduce(local, vector, 3, MPI_DOUBLE, MPI_SUM, world);
 }
 

@@ -9,6 +9,7 @@
 #include "fix_ice_bond_state.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -45,7 +46,9 @@ FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
   nslot = MAX(1, atom->bond_per_atom);
   width = nslot * stride + NACCUM;
   restart_peratom = 1;
+  restart_global = 1;
   create_attribute = 1;
+  for (double &d : departed_sums) d = 0.0;
   // per-atom output: the accumulators
   peratom_flag = 1;
   size_peratom_cols = NACCUM;
@@ -355,4 +358,23 @@ int FixIceBondState::size_restart(int /*nlocal*/)
 int FixIceBondState::maxsize_restart()
 {
   return width + 3;
+}
+
+/* the accumulators of the atoms that left the model (summed over the ranks) */
+
+void FixIceBondState::write_restart(FILE *fp)
+{
+  double total[NACCUM];
+  MPI_Allreduce(departed_sums, total, NACCUM, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    int size = NACCUM * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(total, sizeof(double), NACCUM, fp);
+  }
+}
+
+void FixIceBondState::restart(char *buf)
+{
+  auto list = (double *) buf;
+  for (int k = 0; k < NACCUM; k++) departed_sums[k] = (comm->me == 0) ? list[k] : 0.0;
 }

@@ -73,6 +73,8 @@ class FixIceBondState : public Fix {
   void unpack_restart(int, int) override;
   int size_restart(int) override;
   int maxsize_restart() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
   int values_per_bond() const { return nvalues; }
   // made while read_restart reads the force fields, before it reads the atoms: the
@@ -113,6 +115,13 @@ class FixIceBondState : public Fix {
   }
   // the accumulators of local atom i
   double *accumulators(int i) { return blocks[i] + nslot * stride; }
+  // the accumulators of the atoms that left the model on this rank (fix ice/clear):
+  // the computes add them to those of the atoms, so that no energy or crack is lost
+  double *departed() { return departed_sums; }
+  void depart(int i)
+  {
+    for (int k = 0; k < NACCUM; k++) departed_sums[k] += accumulators(i)[k];
+  }
 
   // values of the bond between local atom i and the atom with tag jtag, or nullptr
   double *find(int i, tagint jtag);
@@ -138,6 +147,7 @@ class FixIceBondState : public Fix {
   double *extra_by_entry;
   bool extra_dirty;    // extra_by_entry holds values the blocks do not have yet
   bool made_before_restart_atoms;
+  double departed_sums[NACCUM];
 
   int attach(int i, int m, tagint jtag);
   void map_bondlist();

@@ -73,7 +73,7 @@ static void submerged(int dim, double d, double R, double &f, double &P)
 FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_w(-1.0), level(0.0), rho_ice(-1.0), volume(-1.0), radius(-1.0),
     thickness(1.0), cl(0.0), cq(0.0), gset(-1.0), g(0.0), vert(1), dim(2), gvec(nullptr),
-    esum(0.0), ediss(0.0), epending(0.0), force_flag(0), fdrag(nullptr), nmax_fd(0), drag_valid(false)
+    esum(0.0), force_flag(0)
 {
   const char *usage = "fix ID group ice/buoyancy rho_w RHO level Y0 (rho_ice RHOI | volume V) "
                       "[radius R] [thickness H] [drag CL CQ] [g G]";
@@ -149,7 +149,6 @@ FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) :
 
 FixIceBuoyancy::~FixIceBuoyancy()
 {
-  memory->destroy(fdrag);
 }
 
 int FixIceBuoyancy::setmask()
@@ -316,14 +315,7 @@ void FixIceBuoyancy::apply(bool advance)
   esum = 0.0;
   for (int k = 0; k < 7; k++) fsum[k] = 0.0;
   force_flag = 0;
-  // setup of a run: the first half-kick of the run will use these forces; its
-  // share of the dissipation, F_d . v dt/2 (to O(dt^2)), replaces what was pending
-  if (!advance) epending = 0.0;
-  if (drag && nlocal > nmax_fd) {
-    nmax_fd = atom->nmax;
-    memory->destroy(fdrag);
-    memory->create(fdrag, nmax_fd, 6, "ice/buoyancy:fdrag");
-  }
+  if (drag) drag_work.begin(memory, atom->nmax, nlocal, advance);
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -331,8 +323,6 @@ void FixIceBuoyancy::apply(bool advance)
     const double V = (volume > 0.0) ? volume : (rmass ? rmass[i] : mass[type[i]]) / rho_ice;
     double R = radius;
     if (R < 0.0) R = (dim == 2) ? sqrt(V / (PI * thickness)) : cbrt(0.75 * V / PI);
-    if (drag)
-      for (int k = 0; k < 6; k++) fdrag[i][k] = 0.0;
     if (depth <= -R) continue;
     double frac, P;
     submerged(dim, depth, R, frac, P);
@@ -353,44 +343,18 @@ void FixIceBuoyancy::apply(bool advance)
       fsum[1] += fx;
       fsum[2] += fy;
       fsum[3] += fz;
-      fdrag[i][0] = fx;
-      fdrag[i][1] = fy;
-      fdrag[i][2] = fz;
-      fdrag[i][3] = vx;
-      fdrag[i][4] = vy;
-      fdrag[i][5] = vz;
-      if (!advance) epending += 0.5 * dt * c * (vx * vx + vy * vy + vz * vz);
+      const double fd[3] = {fx, fy, fz}, vd[3] = {vx, vy, vz};
+      drag_work.record(i, fd, vd, c, dt);
     }
   }
-  drag_valid = drag && advance;
 }
 
-/* the energy dissipated by drag, exactly as velocity Verlet applies it: the
-   drag force F_d of step n, computed from the half-step velocity v', acts in
-   the second half-kick of step n (v' -> v, the velocity at the end of the
-   step), dissipating -F_d . (v' + v)/2 dt/2, and in the first half-kick of
-   step n+1, which together with it dissipates exactly -F_d . v dt. The
-   second part is kept pending until that half-kick has happened, so that
-   the accumulated energy always matches the current velocities. */
+/* the energy dissipated by drag (ice_drag.h) */
 
 void FixIceBuoyancy::end_of_step()
 {
-  if (!drag_valid) return;
-  double **v = atom->v;
-  int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const double dt = update->dt;
-  double whole = 0.0, first = 0.0;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double *fd = fdrag[i];
-    const double fv = fd[0] * v[i][0] + fd[1] * v[i][1] + fd[2] * v[i][2];
-    whole -= fv * dt;
-    first -= 0.25 * dt * (fv + fd[0] * fd[3] + fd[1] * fd[4] + fd[2] * fd[5]);
-  }
-  ediss += epending + first;
-  epending = whole - first;
-  drag_valid = false;
+  if (cl <= 0.0 && cq <= 0.0) return;
+  drag_work.end_of_step(atom->v, atom->mask, groupbit, atom->nlocal, update->dt);
   force_flag = 0;    // [6] changed: the sums are taken again when next asked for
 }
 
@@ -404,7 +368,7 @@ double FixIceBuoyancy::compute_scalar()
 double FixIceBuoyancy::compute_vector(int n)
 {
   if (force_flag == 0) {
-    fsum[5] = ediss;
+    fsum[5] = drag_work.dissipated();
     MPI_Allreduce(fsum, fall, 7, MPI_DOUBLE, MPI_SUM, world);
     force_flag = 1;
   }
@@ -415,7 +379,8 @@ void FixIceBuoyancy::write_restart(FILE *fp)
 {
   // the energy dissipated by drag so far (the sum of all ranks)
   double total = 0.0;
-  MPI_Allreduce(&ediss, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  const double mine = drag_work.dissipated();
+  MPI_Allreduce(&mine, &total, 1, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
     int size = sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -426,6 +391,6 @@ void FixIceBuoyancy::write_restart(FILE *fp)
 void FixIceBuoyancy::restart(char *buf)
 {
   auto list = (double *) buf;
-  ediss = (comm->me == 0) ? list[0] : 0.0;    // the ranks' shares add up to the total
+  drag_work.set_dissipated((comm->me == 0) ? list[0] : 0.0);    // the ranks' shares add up to the total
   force_flag = 0;
 }

@@ -13,6 +13,7 @@ FixStyle(ice/buoyancy,FixIceBuoyancy);
 #define LMP_FIX_ICE_BUOYANCY_H
 
 #include "fix.h"
+#include "ice_drag.h"
 
 #include <string>
 
@@ -50,12 +51,8 @@ class FixIceBuoyancy : public Fix {
   double esum;             // buoyancy potential energy on this rank
   double fsum[7];          // this rank: Fb, drag x y z, count, drag dissipation, submerged volume
   double fall[7];
-  double ediss;            // energy dissipated by drag on this rank, up to the current velocities
-  double epending;         // dissipated in the first half-kick of the next step (F_d known)
   int force_flag;
-  double **fdrag;          // per local atom: drag force and the velocity it used (scratch, post_force -> end_of_step)
-  int nmax_fd;
-  bool drag_valid;         // fdrag holds the forces of the current step
+  IceLattice::DragWork drag_work;    // the energy dissipated by drag
 
   void apply(bool advance);
   void current_gravity();

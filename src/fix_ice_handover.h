@@ -59,6 +59,10 @@ class FixIceHandover : public Fix {
       store->set(n, FixIceBondState::STATUS, FixIceBondState::REMOVED);
   }
 
+  // delete the bonds marked REMOVED now (also called by fix ice/clear before it
+  // deletes atoms)
+  void remove_marked();
+
  private:
   FixIceBondState *store;
   double factor;
@@ -73,7 +77,6 @@ class FixIceHandover : public Fix {
   };
   std::vector<End> ends;    // this exchange's removals on this rank
 
-  void remove_marked();
   void post_request(int i, tagint partner, double r0);
   int remove_end(int i, tagint partner, double r0);
   bool drop_bond(int i, tagint partner);

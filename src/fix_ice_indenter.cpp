@@ -9,8 +9,9 @@
    the node (spring kn, dashpot C, Coulomb friction mu through a tangential
    spring kt; its history is kept per atom). `move vx vy vz` gives the
    segment a constant velocity. Output: the force of the ice ON the
-   structure [1-3], the number of nodes in contact [4]; fix_modify energy
-   yes adds the contact springs' energy to pe.
+   structure [1-3], the number of nodes in contact [4], the energy dissipated
+   by the contact's dashpot and friction since the fix was defined [5];
+   fix_modify energy yes adds the contact springs' energy to pe.
 ------------------------------------------------------------------------- */
 
 #include "fix_ice_indenter.h"
@@ -33,7 +34,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), radius(-1.0), shiftstep(0), esum(0.0), force_flag(0), history(nullptr),
+    Fix(lmp, narg, arg), radius(-1.0), shiftstep(0), esum(0.0), ediss(0.0), force_flag(0), history(nullptr),
     nmax_history(0)
 {
   const IceLattice::ArgParser args(lmp, "Fix ice/indenter");
@@ -86,7 +87,7 @@ FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
 
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   global_freq = 1;
   extscalar = 1;
   extvector = 1;
@@ -162,14 +163,34 @@ void FixIceIndenter::current_segment(double *a, double *b)
   }
 }
 
+double FixIceIndenter::overlap(const double *xi, const double *a, const double *b, double *n) const
+{
+  const double ex = b[0] - a[0], ey = b[1] - a[1];
+  const double len2 = ex * ex + ey * ey;
+  // closest point of the segment
+  double s = ((xi[0] - a[0]) * ex + (xi[1] - a[1]) * ey) / len2;
+  s = (s < 0.0) ? 0.0 : ((s > 1.0) ? 1.0 : s);
+  const double dx = xi[0] - (a[0] + s * ex);
+  const double dy = xi[1] - (a[1] + s * ey);
+  const double d = sqrt(dx * dx + dy * dy);
+  n[2] = 0.0;    // the normal from the segment to the node
+  if (d > 0.0) {
+    n[0] = dx / d;
+    n[1] = dy / d;
+  } else {    // on the segment: its left normal
+    const double len = sqrt(len2);
+    n[0] = -ey / len;
+    n[1] = ex / len;
+  }
+  return radius - d;
+}
+
 /* the contact law on every node of the group that overlaps the segment */
 
 void FixIceIndenter::apply(IceLattice::ContactStep step)
 {
   double a[2], b[2];
   current_segment(a, b);
-  const double ex = b[0] - a[0], ey = b[1] - a[1];
-  const double len2 = ex * ex + ey * ey;
 
   double **x = atom->x;
   double **v = atom->v;
@@ -184,32 +205,24 @@ void FixIceIndenter::apply(IceLattice::ContactStep step)
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    // closest point of the segment
-    double s = ((x[i][0] - a[0]) * ex + (x[i][1] - a[1]) * ey) / len2;
-    s = (s < 0.0) ? 0.0 : ((s > 1.0) ? 1.0 : s);
-    const double dx = x[i][0] - (a[0] + s * ex);
-    const double dy = x[i][1] - (a[1] + s * ey);
-    const double d = sqrt(dx * dx + dy * dy);
+    double n[3];
+    const double delta = overlap(x[i], a, b, n);
     double *h = history ? history[i] : nullptr;
-    if (d >= radius) {
-      // out of contact: no memory
-      if (h && step == IceLattice::ContactStep::ADVANCE)
+    const double vr[3] = {v[i][0] - vmove[0], v[i][1] - vmove[1], v[i][2] - vmove[2]};
+    if (delta <= 0.0) {
+      // out of contact: the last step's dissipation, then no memory
+      if (h && h[TOUCHING] != 0.0 && step == IceLattice::ContactStep::ADVANCE) {
+        double dd = 0.0, ds = 0.0;
+        IceLattice::contact_release(law, h, vr, dt, step, dd, ds);
+        ediss += dd + ds;
         for (int k = 0; k < HISTORY_WIDTH; k++) h[k] = 0.0;
+      }
       continue;
     }
-    double n[3] = {0.0, 0.0, 0.0};    // normal from the segment to the node
-    if (d > 0.0) {
-      n[0] = dx / d;
-      n[1] = dy / d;
-    } else {    // on the segment: its left normal
-      const double len = sqrt(len2);
-      n[0] = -ey / len;
-      n[1] = ex / len;
-    }
-    const double vr[3] = {v[i][0] - vmove[0], v[i][1] - vmove[1], v[i][2] - vmove[2]};
     const bool touching = h && h[TOUCHING] != 0.0;
-    const IceLattice::ContactForce cf = IceLattice::contact_force(law, radius - d, n, vr, h, touching, dt, step);
+    const IceLattice::ContactForce cf = IceLattice::contact_force(law, delta, n, vr, h, touching, dt, step);
     if (h) h[TOUCHING] = 1.0;
+    ediss += cf.dissipated_damp + cf.dissipated_slip;
 
     f[i][0] += cf.f[0];
     f[i][1] += cf.f[1];
@@ -222,6 +235,25 @@ void FixIceIndenter::apply(IceLattice::ContactStep step)
   }
 }
 
+bool FixIceIndenter::touches(int i, double &spring_energy)
+{
+  double a[2], b[2], n[3];
+  current_segment(a, b);
+  spring_energy = 0.0;
+  const double delta = overlap(atom->x[i], a, b, n);
+  if (delta <= 0.0) return false;
+  // the law on a copy of the history: nothing moves on
+  double h[HISTORY_WIDTH] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  if (history)
+    for (int k = 0; k < HISTORY_WIDTH; k++) h[k] = history[i][k];
+  const double *v = atom->v[i];
+  const double vr[3] = {v[0] - vmove[0], v[1] - vmove[1], v[2] - vmove[2]};
+  const IceLattice::ContactForce cf = IceLattice::contact_force(
+      law, delta, n, vr, history ? h : nullptr, h[TOUCHING] != 0.0, update->dt, IceLattice::ContactStep::REPEAT);
+  spring_energy = cf.spring_energy;
+  return true;
+}
+
 double FixIceIndenter::compute_scalar()
 {
   double e;
@@ -232,7 +264,8 @@ double FixIceIndenter::compute_scalar()
 double FixIceIndenter::compute_vector(int n)
 {
   if (force_flag == 0) {
-    MPI_Allreduce(fsum, fall, 4, MPI_DOUBLE, MPI_SUM, world);
+    const double mine[5] = {fsum[0], fsum[1], fsum[2], fsum[3], ediss};
+    MPI_Allreduce(mine, fall, 5, MPI_DOUBLE, MPI_SUM, world);
     force_flag = 1;
   }
   return fall[n];
@@ -242,12 +275,13 @@ void FixIceIndenter::write_restart(FILE *fp)
 {
   // where the segment is now, so that a restart keeps it there
   const double t = (update->ntimestep - shiftstep) * dtlast;
-  double list[3];
+  double list[4];
   for (int d = 0; d < 3; d++) list[d] = shift[d] + vmove[d] * t;
+  MPI_Allreduce(&ediss, &list[3], 1, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    int size = 3 * sizeof(double);
+    int size = 4 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3, fp);
+    fwrite(list, sizeof(double), 4, fp);
   }
 }
 
@@ -255,6 +289,7 @@ void FixIceIndenter::restart(char *buf)
 {
   auto list = (double *) buf;
   for (int d = 0; d < 3; d++) shift[d] = list[d];
+  ediss = (comm->me == 0) ? list[3] : 0.0;    // the ranks' shares add up to the total
   shiftstep = update->ntimestep;
 }
 

@@ -43,6 +43,10 @@ class FixIceIndenter : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
 
+  // local atom i overlaps the structure now: true, and the energy of its contact's
+  // springs (fix ice/clear takes it out of the budget with the node)
+  bool touches(int i, double &spring_energy);
+
  private:
   double a0[2], b0[2];     // segment end points at the start
   IceLattice::ContactCoeff law;    // the contact law's constants
@@ -51,7 +55,8 @@ class FixIceIndenter : public Fix {
   double shift[3];         // displacement of the segment so far
   bigint shiftstep;        // the step at which shift applies
   double dtlast;           // the time step the segment moves with
-  double esum, fsum[4], fall[4];
+  double esum, fsum[4], fall[5];
+  double ediss;            // this rank: energy dissipated by the dashpot and by slip so far
   int force_flag;
   // per atom: the contact's history (ice_contact.h), and whether it touched in the
   // last step; allocated only when the law keeps a history (friction or damping)
@@ -60,6 +65,8 @@ class FixIceIndenter : public Fix {
   int nmax_history;
 
   void current_segment(double *a, double *b);
+  // overlap R - d of the node at xi with the segment a-b, and the unit normal n
+  double overlap(const double *xi, const double *a, const double *b, double *n) const;
   void apply(IceLattice::ContactStep step);
 };
 

@@ -69,6 +69,17 @@ cases += [
     ("tol is a keyword of ice/viscoelastic only", BOND + "bond_style ice/brittle tol 1e-9\n", ["ice/brittle", "unknown keyword 'tol'", "allowed: break total|spring, handover F"]),
     ("viscoelastic tol out of range", BOND + "bond_style ice/viscoelastic tol 0.1\n", ["ice/viscoelastic", "tol must be between 1e-15 and 1e-3", "0.1"]),
     ("viscoelastic tol without a value", BOND + "bond_style ice/viscoelastic handover 2 tol\n", ["ice/viscoelastic", "keyword tol needs a value", "tol T, handover F"]),
+    ("clear: no structure", IND + "fix c all ice/clear\n", ["ice/clear", "indenter_ID"]),
+    ("clear: structure that does not exist", IND + "fix c all ice/clear wall\nrun 0\n", ["ice/clear", "fix wall", "does not exist"]),
+    ("clear: structure not an indenter", IND + "fix wall all nve\nfix c all ice/clear wall\nrun 0\n", ["ice/clear", "fix wall is a nve", "not an ice/indenter"]),
+    ("clear: every 0", IND + "fix w all ice/indenter segment 0 0 1 0 kn 1e9 radius 0.5\nfix c all ice/clear w every 0\n", ["ice/clear", "every must be > 0"]),
+    ("clear: every 2.5", IND + "fix w all ice/indenter segment 0 0 1 0 kn 1e9 radius 0.5\nfix c all ice/clear w every 2.5\n", ["ice/clear", "whole number", "2.5"]),
+    ("clear: unknown keyword", IND + "fix w all ice/indenter segment 0 0 1 0 kn 1e9 radius 0.5\nfix c all ice/clear w bonds 1\n", ["ice/clear", "unknown keyword 'bonds'"]),
+    ("clear: bond style not IceLattice", BOND + "bond_style harmonic\nbond_coeff 1 1 1\nfix w all ice/indenter segment 0 0 1 0 kn 1e9 radius 0.5\nfix c all ice/clear w\nrun 0\n", ["ice/clear", "requires an IceLattice bond style"]),
+    ("water: no draft", IND + "fix h all ice/water rho_w 1025 width 1\n", ["ice/water", "rho_w, draft and width are required"]),
+    ("water: negative cd", IND + "fix h all ice/water rho_w 1025 draft 0.9 width 1 cd -1\n", ["ice/water", "cd must be >= 0"]),
+    ("water: unknown keyword", IND + "fix h all ice/water rho_w 1025 draft 0.9 width 1 cm 1\n", ["ice/water", "unknown keyword 'cm'"]),
+    ("water: value missing", IND + "fix h all ice/water rho_w 1025 draft\n", ["ice/water", "keyword draft needs a value"]),
 ]
 warnings = [
     ("indenter: group with no atoms", IND + "group none empty\nfix w none ice/indenter segment 0 0 1 0 kn 1e9 radius 0.5\nrun 0\n", ["WARNING", "ice/indenter", "has no atoms"]),
