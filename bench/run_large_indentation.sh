@@ -34,7 +34,8 @@ t0=$(date +%s.%N)
 /usr/bin/time -v -o "time.$name" $launch "$LMP" -in "$root/examples/indentation/in.indentation" \
     -log "log.$name" -screen none -nocite \
     -var material "$root/potentials/sea_ice.brittle" -var nx "$NX" -var ny "$NY" -var w "$W" \
-    -var dmax "$DMAX" -var v "$V" -var seed "$SEED" -var out "$name.dat"
+    -var dmax "$DMAX" -var v "$V" -var seed "$SEED" -var out "$name.dat" \
+    -var contacts no -var water no -var clear no -var budget no
 t1=$(date +%s.%N)
 {
   echo "# run_large_indentation.sh: $NX x $NY nodes, w = $W m, dmax = $DMAX m, v = $V m/s, seed $SEED, $NP rank(s), finished $(date '+%F %T')"

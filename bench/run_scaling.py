@@ -339,7 +339,8 @@ def main():
             f.write(re.sub(r"(?m)^variable ice_bh .*$", "variable ice_bh   equal 0.0",
                            open(os.path.join(POT, "sea_ice.brittle")).read()))
         dmax = "0.05" if args.quick else "0.2"
-        ind = {"material": os.path.join(POT, "sea_ice.brittle"), "dmax": dmax, "out": "ind.dat"}
+        ind = {"material": os.path.join(POT, "sea_ice.brittle"), "dmax": dmax, "out": "ind.dat",
+               "contacts": "no", "water": "no", "clear": "no", "budget": "no"}    # the paper's scene
         uni = {"material": os.path.join(POT, "sea_ice.brittle"), "out": "uni.dat"}
         scenes = [
             ("indentation, paper (ice/brittle b=2.8e4, indentor no friction, ice/drive, ice/cracks every 10 steps)", IND, ind),

@@ -2,7 +2,7 @@
 """Cost of the contacts for a scene without them: the brittle indentation, now and before.
 
 Runs the brittle plane indentation (examples/indentation/in.indentation, sea ice,
-default 0.4 MPa, 50 x 60 nodes, no pair style: -var contacts no, the default) with
+default 0.4 MPa, 50 x 60 nodes, no pair style, water or clearing: -var contacts no -var water no -var clear no) with
 
   new   this tree's deck and --lmp (default build/lmp_ice)
   old   the deck and binary of a tree from before pair_style ice/contact and the
@@ -52,7 +52,8 @@ def find_lmp(path):
 
 def run_one(lmp, folder, variables, workdir, tag):
     out_file = os.path.join(workdir, f"{tag}.dat")
-    cmd = [lmp, "-in", "in.indentation", "-log", "none", "-nocite", "-echo", "none", "-var", "out", out_file]
+    cmd = [lmp, "-in", "in.indentation", "-log", "none", "-nocite", "-echo", "none", "-var", "out", out_file,
+           "-var", "contacts", "no", "-var", "water", "no", "-var", "clear", "no", "-var", "budget", "no"]
     for name, value in variables.items():
         cmd += ["-var", name, str(value)]
     proc = subprocess.run(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,

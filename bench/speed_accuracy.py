@@ -173,7 +173,9 @@ def run_one(lmp, work, s, seed):
            "-var", "l", "%g" % s["l"], "-var", "nx", str(s["nx"]), "-var", "ny", str(s["ny"]),
            "-var", "dt", "%.10g" % s["dt"], "-var", "v", "%g" % s["v"], "-var", "dmax", "%g" % s.get("dmax", DMAX),
            "-var", "kwall", "%g" % s["kwall"], "-var", "seed", str(seed),
-           "-var", "outevery", str(s["outevery"]), "-var", "out", dat]
+           "-var", "outevery", str(s["outevery"]), "-var", "out", dat,
+           # the paper's scene up to the first peak: no contacts, water drag or clearing
+           "-var", "contacts", "no", "-var", "water", "no", "-var", "clear", "no", "-var", "budget", "no"]
     for k, v in s.get("extra", {}).items():   # further -var options of the deck (bench/inertia.py: ramp, jitter)
         cmd += ["-var", k, str(v)]
     t0 = time.perf_counter()

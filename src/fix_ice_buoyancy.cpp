@@ -315,7 +315,7 @@ void FixIceBuoyancy::apply(bool advance)
   esum = 0.0;
   for (int k = 0; k < 7; k++) fsum[k] = 0.0;
   force_flag = 0;
-  if (drag) drag_work.begin(memory, atom->nmax, nlocal, advance);
+  if (drag) drag_work.begin(memory, atom->nmax, nlocal, advance, false);
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;

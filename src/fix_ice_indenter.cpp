@@ -155,6 +155,7 @@ void FixIceIndenter::post_force(int /*vflag*/)
 
 void FixIceIndenter::current_segment(double *a, double *b)
 {
+  inv_len2 = 1.0 / ((b0[0] - a0[0]) * (b0[0] - a0[0]) + (b0[1] - a0[1]) * (b0[1] - a0[1]));
   // the segment moves with vmove; shift follows the current step
   const double t = (update->ntimestep - shiftstep) * dtlast;
   for (int d = 0; d < 2; d++) {
@@ -166,19 +167,20 @@ void FixIceIndenter::current_segment(double *a, double *b)
 double FixIceIndenter::overlap(const double *xi, const double *a, const double *b, double *n) const
 {
   const double ex = b[0] - a[0], ey = b[1] - a[1];
-  const double len2 = ex * ex + ey * ey;
-  // closest point of the segment
-  double s = ((xi[0] - a[0]) * ex + (xi[1] - a[1]) * ey) / len2;
+  // closest point of the segment (inv_len2: 1/|b - a|^2 of the current segment)
+  double s = ((xi[0] - a[0]) * ex + (xi[1] - a[1]) * ey) * inv_len2;
   s = (s < 0.0) ? 0.0 : ((s > 1.0) ? 1.0 : s);
   const double dx = xi[0] - (a[0] + s * ex);
   const double dy = xi[1] - (a[1] + s * ey);
-  const double d = sqrt(dx * dx + dy * dy);
+  const double d2 = dx * dx + dy * dy;
+  if (d2 >= radius * radius) return 0.0;    // no contact (most nodes): no square root
+  const double d = sqrt(d2);
   n[2] = 0.0;    // the normal from the segment to the node
   if (d > 0.0) {
     n[0] = dx / d;
     n[1] = dy / d;
   } else {    // on the segment: its left normal
-    const double len = sqrt(len2);
+    const double len = sqrt(ex * ex + ey * ey);
     n[0] = -ey / len;
     n[1] = ex / len;
   }

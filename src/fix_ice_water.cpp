@@ -91,7 +91,7 @@ void FixIceWater::apply(bool advance)
   const double dt = update->dt;
   fsum[0] = fsum[1] = fsum[2] = 0.0;
   force_flag = 0;
-  drag_work.begin(memory, atom->nmax, nlocal, advance);
+  drag_work.begin(memory, atom->nmax, nlocal, advance, true);
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double vel[3] = {v[i][0], v[i][1], 0.0};

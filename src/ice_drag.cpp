@@ -14,7 +14,7 @@ DragWork::~DragWork()
   if (mem) mem->destroy(fdrag);
 }
 
-void DragWork::begin(LAMMPS_NS::Memory *memory, int nmax, int nlocal, bool advance)
+void DragWork::begin(LAMMPS_NS::Memory *memory, int nmax, int nlocal, bool advance, bool every_atom)
 {
   mem = memory;
   // setup of a run: the first half-kick of the run will use these forces; its share
@@ -26,8 +26,9 @@ void DragWork::begin(LAMMPS_NS::Memory *memory, int nmax, int nlocal, bool advan
     mem->destroy(fdrag);
     mem->create(fdrag, nmax_fd, 6, "ice:fdrag");
   }
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 6; k++) fdrag[i][k] = 0.0;
+  if (!every_atom)
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 6; k++) fdrag[i][k] = 0.0;
   valid = advance;
 }
 

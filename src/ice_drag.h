@@ -22,8 +22,10 @@ namespace IceLattice {
 class DragWork {
  public:
   ~DragWork();
-  // before the forces of a step (advance) or of the setup of a run; nmax: atom->nmax
-  void begin(LAMMPS_NS::Memory *memory, int nmax, int nlocal, bool advance);
+  // before the forces of a step (advance) or of the setup of a run; nmax: atom->nmax;
+  // every_atom: record() is called for every atom of the group (else the forces of
+  // the atoms it is not called for are set to 0 here)
+  void begin(LAMMPS_NS::Memory *memory, int nmax, int nlocal, bool advance, bool every_atom);
   // the drag force f on local atom i, computed from its velocity v; c = |f|/|v|
   void record(int i, const double f[3], const double v[3], double c, double dt);
   // at the end of a step: the velocities at its end

@@ -21,7 +21,8 @@ from icetest import ROOT, check, finish, read_columns, run, workdir
 deck = os.path.join(ROOT, "examples", "indentation", "in.indentation")
 pot = os.path.join(ROOT, "potentials")
 wd = workdir("similarity")
-base = {"nx": 30, "ny": 30}
+base = {"nx": 30, "ny": 30,    # the paper's scene up to the first peak
+        "contacts": "no", "water": "no", "clear": "no", "budget": "no"}
 
 
 def indent(name, material, sigt, v, dmax):

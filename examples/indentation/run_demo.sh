@@ -20,6 +20,9 @@
 set -e
 cd "$(dirname "$0")"
 LMP=${LMP:-../../build/lmp_ice}
+# the paper's scene up to the first peak: no contacts, water drag or clearing (the
+# deck's defaults for the record after it: run_sustained.sh); SCENE="" uses the defaults
+SCENE=${SCENE-"-var contacts no -var water no -var clear no -var budget no"}
 PYTHON=${PYTHON:-/usr/bin/python3}
 DMAX=${DMAX:-0.3}
 IMGEVERY=${IMGEVERY:-500}
@@ -31,7 +34,7 @@ since() { echo "$1 $(now)" | awk '{printf "%.1f", $2 - $1}'; }
 t0=$(now)
 echo "ICELATTICE indentation demo 1/4: brittle sea ice, 0.4 MPa, 50 x 60 nodes, v = 0.11 m/s to $DMAX m, frames every $IMGEVERY steps"
 rm -f demo_img.*.png
-$LMP -in in.indentation -log log.demo -screen none \
+$LMP -in in.indentation -log log.demo -screen none $SCENE \
     -var material ../../potentials/sea_ice.brittle -var sigt 0.4e6 \
     -var dmax "$DMAX" -var out demo.dat -var images yes -var imgevery "$IMGEVERY" -var imgprefix demo_img
 grep "^ICELATTICE indentation: peak" log.demo

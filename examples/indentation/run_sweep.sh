@@ -41,6 +41,9 @@
 set -e
 cd "$(dirname "$0")"
 LMP=${LMP:-../../build/lmp_ice}
+# the paper's scene up to the first peak: no contacts, water drag or clearing (the
+# deck's defaults for the record after it: run_sustained.sh); SCENE="" uses the defaults
+SCENE=${SCENE-"-var contacts no -var water no -var clear no -var budget no"}
 PYTHON=${PYTHON:-/usr/bin/python3}
 SIGTS=${SIGTS:-"0.2 0.4 0.6 0.8 1.0"}
 SEEDS=${SEEDS:-4871}
@@ -81,7 +84,7 @@ if [ "${RUN:-yes}" != no ]; then
             i=$((i + 1))
             name="${TAG}_s${s}_seed${seed}"
             ts=$(date +%s.%N)
-            $LMP -in in.indentation -log "log.$name" -screen none \
+            $LMP -in in.indentation -log "log.$name" -screen none $SCENE \
                 -var material "$MATERIAL" -var sigt "${s}e6" -var seed "$seed" \
                 -var v "$V" -var ramp "$RAMP" -var w "$W" -var dmax "$DMAX" -var breakon "$BREAK" -var jitter "$JITTER" \
                 -var out "$name.dat"

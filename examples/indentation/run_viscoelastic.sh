@@ -23,6 +23,9 @@
 set -e
 cd "$(dirname "$0")"
 LMP=${LMP:-../../build/lmp_ice}
+# the paper's scene up to the first peak: no contacts, water drag or clearing (the
+# deck's defaults for the record after it: run_sustained.sh); SCENE="" uses the defaults
+SCENE=${SCENE-"-var contacts no -var water no -var clear no -var budget no"}
 PYTHON=${PYTHON:-/usr/bin/python3}
 VS=${VS:-"0.11 0.056 0.011"}
 SEEDS=${SEEDS:-4871}
@@ -53,7 +56,7 @@ if [ "${RUN:-yes}" != no ]; then
                 ts=$(date +%s.%N)
                 # sigma_t is passed explicitly: the deck's sigt (default 0.4e6) replaces
                 # the strength of the material file
-                $LMP -in in.indentation -log "log.$name" -screen none \
+                $LMP -in in.indentation -log "log.$name" -screen none $SCENE \
                     -var material "$mat" -var sigt "${s}e6" -var seed "$seed" \
                     -var v "$v" -var dmax "$DMAX" -var out "$name.dat"
                 te=$(date +%s.%N)
