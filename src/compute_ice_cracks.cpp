@@ -85,9 +85,11 @@ void ComputeIceCracks::compute_vector()
       local[0] += 0.5 * acc[FixIceBondState::N_REMOVED];
       local[1] += acc[FixIceBondState::L_REMOVED];
     }
-    // and those of the nodes fix ice/clear took out of the model
-    local[0] += 0.5 * state->departed()[FixIceBondState::N_REMOVED];
-    local[1] += state->departed()[FixIceBondState::L_REMOVED];
+    // and, for group all, those of the nodes fix ice/clear took out of the model
+    if (igroup == 0) {
+      local[0] += 0.5 * state->departed()[FixIceBondState::N_REMOVED];
+      local[1] += state->departed()[FixIceBondState::L_REMOVED];
+    }
   }
   MPI_Allreduce(local, vector, 3, MPI_DOUBLE, MPI_SUM, world);
 }

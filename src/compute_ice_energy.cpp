@@ -10,7 +10,7 @@
          element loses while it opens with its force clipped to 0),
      [2] released by breaking (the element's elastic energy when it broke),
      [3] the sum of both.
-   The energies of nodes that fix ice/clear removed stay in the sums.
+   With group all, the energies of nodes that fix ice/clear removed stay in the sums.
    With it, work done on the ice = elastic (ebond) + kinetic (ke) + [3].
    The bond styles tally these only while a compute ice/energy exists: a
    scene without it pays nothing.
@@ -63,9 +63,11 @@ void ComputeIceEnergy::compute_vector()
       local[0] += state->accumulators(i)[FixIceBondState::E_DAMP];
       local[1] += state->accumulators(i)[FixIceBondState::E_BREAK];
     }
-    // and of the nodes fix ice/clear took out of the model
-    local[0] += state->departed()[FixIceBondState::E_DAMP];
-    local[1] += state->departed()[FixIceBondState::E_BREAK];
+    // and, for group all, of the nodes fix ice/clear took out of the model
+    if (igroup == 0) {
+      local[0] += state->departed()[FixIceBondState::E_DAMP];
+      local[1] += state->departed()[FixIceBondState::E_BREAK];
+    }
   }
   local[2] = local[0] + local[1];
   MPI_Allreduce(local, vector, 3, MPI_DOUBLE, MPI_SUM, world);

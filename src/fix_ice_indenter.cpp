@@ -155,7 +155,6 @@ void FixIceIndenter::post_force(int /*vflag*/)
 
 void FixIceIndenter::current_segment(double *a, double *b)
 {
-  inv_len2 = 1.0 / ((b0[0] - a0[0]) * (b0[0] - a0[0]) + (b0[1] - a0[1]) * (b0[1] - a0[1]));
   // the segment moves with vmove; shift follows the current step
   const double t = (update->ntimestep - shiftstep) * dtlast;
   for (int d = 0; d < 2; d++) {
@@ -167,8 +166,8 @@ void FixIceIndenter::current_segment(double *a, double *b)
 double FixIceIndenter::overlap(const double *xi, const double *a, const double *b, double *n) const
 {
   const double ex = b[0] - a[0], ey = b[1] - a[1];
-  // closest point of the segment (inv_len2: 1/|b - a|^2 of the current segment)
-  double s = ((xi[0] - a[0]) * ex + (xi[1] - a[1]) * ey) * inv_len2;
+  // closest point of the segment
+  double s = ((xi[0] - a[0]) * ex + (xi[1] - a[1]) * ey) / (ex * ex + ey * ey);
   s = (s < 0.0) ? 0.0 : ((s > 1.0) ? 1.0 : s);
   const double dx = xi[0] - (a[0] + s * ex);
   const double dy = xi[1] - (a[1] + s * ey);

@@ -65,7 +65,6 @@ class FixIceIndenter : public Fix {
   int nmax_history;
 
   void current_segment(double *a, double *b);
-  double inv_len2 = 0.0;   // 1 / |b - a|^2 (the segment keeps its length as it moves)
   // overlap R - d of the node at xi with the segment a-b (0 when it does not touch),
   // and then the unit normal n
   double overlap(const double *xi, const double *a, const double *b, double *n) const;

@@ -10,7 +10,7 @@ prints the summary.
 
 Definitions: the first peak is the largest mean indentor stress before the stress
 first falls below half of the largest value so far (once that exceeds 0.5 MPa); the
-record "after the first peak" starts where it falls below that half. Zero load: mean
+record "after the first peak" starts where the stress first falls below 10 % of it. Zero load: mean
 indentor stress below 1 kPa. Dominant frequency: the largest peak of the power
 spectrum of the stress after the first peak (mean removed), above 1/(record length).
 ISO 19906 (2010) A.8.2.4.3.3: p_G = C_R (h/h1)^n (w/h)^m, h1 = 1 m, m = -0.16,
@@ -40,12 +40,14 @@ def iso_pg(h, w, cr=2.8e6):
 
 
 def first_peak(s):
+    """index of the first peak, and of the first sample after it below 10 % of it"""
     run = 0.0
     for k, v in enumerate(s):
         run = max(run, v)
         if run > 0.5e6 and v < 0.5 * run:
             ip = int(np.argmax(s[:k]))
-            return ip, k
+            below = np.nonzero(s[ip:] < 0.1 * s[ip])[0]
+            return ip, (ip + int(below[0])) if len(below) else len(s)
     return int(np.argmax(s)), len(s)
 
 
@@ -95,15 +97,15 @@ def main(folder):
         w = float(re.search(r"_w([0-9.]+)_", name).group(1))
         pg = iso_pg(1.0, w)
         if "mean" in r:
-            out(f"| {name[4:]} | {r['peak']/1e6:.2f} at {r['dpeak']:.3f} | {r['tend']:.1f} | {r['mean']/1e6:.3f} | "
-                f"{r['p99']/1e6:.3f} | {r['tmax_after']/1e6:.2f} | {r['zero']:.2f} | {r['fdom']:.3g} | {pg/1e6:.2f} | "
-                f"{r['mean']/pg:.3f} | {int(r.get('removed_nodes', 0))} | {r.get('closure', float('nan')):.2e} |")
+            out(f"| {name[4:]} | {r['peak']/1e6:.2f} at {r['dpeak']:.3f} | {r['tend']:.1f} | {r['mean']/1e6:.4f} | "
+                f"{r['p99']/1e6:.4f} | {r['tmax_after']/1e6:.2f} | {r['zero']:.2f} | {r['fdom']:.3g} | {pg/1e6:.2f} | "
+                f"{r['mean']/pg:.4f} | {int(r.get('removed_nodes', 0))} | {r.get('closure', float('nan')):.2e} |")
     out()
     means = [r["mean"] for n, (d, r) in results.items() if n.startswith("sus_v0.11_w6_seed") and "mean" in r]
     if means:
         zs = [r["zero"] for n, (d, r) in results.items() if n.startswith("sus_v0.11_w6_seed") and "mean" in r]
-        out(f"0.11 m/s, w = 6 m, {len(means)} lattices: mean stress after the first peak {np.mean(means)/1e6:.3f} MPa "
-            f"(range {min(means)/1e6:.3f}-{max(means)/1e6:.3f}), zero-load fraction {np.mean(zs):.2f} "
+        out(f"0.11 m/s, w = 6 m, {len(means)} lattices: mean stress after the first peak {np.mean(means)/1e6:.4f} MPa "
+            f"(range {min(means)/1e6:.4f}-{max(means)/1e6:.4f}), zero-load fraction {np.mean(zs):.2f} "
             f"(range {min(zs):.2f}-{max(zs):.2f}); ISO 19906 p_G = {iso_pg(1.0, 6.0)/1e6:.2f} MPa (w = 6 m), "
             f"{iso_pg(1.0, 12.0)/1e6:.2f} MPa (w = 12 m)")
         out()
