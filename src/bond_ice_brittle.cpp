@@ -25,18 +25,24 @@ using Store = FixIceBondState;
 namespace {
 
 // The force law. DASHPOT: some bond type has b > 0; TALLY: a compute ice/energy
-// wants the dissipated energy of this step (dt).
-template <bool DASHPOT, bool TALLY> struct BrittleLaw {
+// wants the dissipated energy of this step (dt); FIELD: per-bond factors of Ft and k
+// (fix ice/field).
+template <bool DASHPOT, bool TALLY, bool FIELD> struct BrittleLaw {
   static constexpr bool VELOCITY = DASHPOT;
   const BondIceBrittle::TypeCoeff *coeff;
   const double *r0;
   const unsigned char *status;
   Store *store;
   double dt;
+  const double *ft_factor, *k_factor;
 
   ICE_LAW_INLINE double force(int n, int type, double r, double rdot, double &energy) const
   {
-    const BondIceBrittle::TypeCoeff &c = coeff[type];
+    BondIceBrittle::TypeCoeff c = coeff[type];
+    if (FIELD) {
+      c.k *= k_factor[n];
+      c.ft *= ft_factor[n];
+    }
     const double dr = r - r0[n];
     // spring plus dashpot; fbreak: what the breaking test compares with Ft
     double f = c.k * dr;
@@ -107,18 +113,29 @@ void BondIceBrittle::compute(int eflag, int vflag)
   const double dt = step_dt(newstep);
   const bool tally = tally_energy && newstep;
 
-  if (dashpot) {
-    if (tally) compute_law<true, true>(dt);
-    else compute_law<true, false>(dt);
+  if (store->has_factors()) {
+    if (dashpot) {
+      if (tally) compute_law<true, true, true>(dt);
+      else compute_law<true, false, true>(dt);
+    } else {
+      if (tally) compute_law<false, true, true>(dt);
+      else compute_law<false, false, true>(dt);
+    }
   } else {
-    if (tally) compute_law<false, true>(dt);
-    else compute_law<false, false>(dt);
+    if (dashpot) {
+      if (tally) compute_law<true, true, false>(dt);
+      else compute_law<true, false, false>(dt);
+    } else {
+      if (tally) compute_law<false, true, false>(dt);
+      else compute_law<false, false, false>(dt);
+    }
   }
 }
 
-template <bool DASHPOT, bool TALLY> void BondIceBrittle::compute_law(double dt)
+template <bool DASHPOT, bool TALLY, bool FIELD> void BondIceBrittle::compute_law(double dt)
 {
-  const BrittleLaw<DASHPOT, TALLY> law{coeffs.data(), store->r0_list(), store->status_list(), store, dt};
+  const BrittleLaw<DASHPOT, TALLY, FIELD> law{coeffs.data(), store->r0_list(), store->status_list(), store, dt,
+                                               store->ft_factor_list(), store->k_factor_list()};
   bond_loop(law);
 }
 
@@ -229,11 +246,15 @@ double BondIceBrittle::single(int type, double rsq, int i, int j, double &fforce
   if (r > 0.0)
     rdot = ((x[i][0] - x[j][0]) * (v[i][0] - v[j][0]) + (x[i][1] - x[j][1]) * (v[i][1] - v[j][1]) +
             (x[i][2] - x[j][2]) * (v[i][2] - v[j][2])) / r;
-  double fs = k[type] * dr + b[type] * rdot;
+  // the bond's own spring constant (fix ice/field), else its type's
+  double kb = k[type];
+  if (store->has_factors() && s[store->factor_index(Store::FACTOR_K)] != 0.0)
+    kb *= s[store->factor_index(Store::FACTOR_K)];
+  double fs = kb * dr + b[type] * rdot;
   const bool intact = s[Store::STATUS] == Store::INTACT;
   if (!intact) fs = (dr < 0.0) ? std::min(0.0, fs) : 0.0;
   fforce = (r > 0.0) ? -fs / r : 0.0;
-  return (intact || dr < 0.0) ? 0.5 * k[type] * dr * dr : 0.0;
+  return (intact || dr < 0.0) ? 0.5 * kb * dr * dr : 0.0;
 }
 
 void *BondIceBrittle::extract(const char *str, int &dim)

@@ -47,7 +47,7 @@ class BondIceBrittle : public IceBondBase {
   void reset_keywords() override { break_spring = 0; }
   bool parse_keyword(const char *name, const char *value) override;
   const char *allowed_keywords() const override { return "break total|spring, handover F"; }
-  template <bool DASHPOT, bool TALLY> void compute_law(double dt);
+  template <bool DASHPOT, bool TALLY, bool FIELD> void compute_law(double dt);
 };
 
 }    // namespace LAMMPS_NS

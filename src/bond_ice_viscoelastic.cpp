@@ -43,6 +43,7 @@ struct MaxwellGlenLaw {
   double *visc;    // DV, DV_OLD, RATE, RATE_OLD per entry
   Store *store;
   bool newstep, tally, tally_break;
+  const double *ft_factor;    // per-bond factors of Ft (fix ice/field), or nullptr
 
   ICE_LAW_INLINE double force(int n, int type, double r, double /*rdot*/, double &energy) const
   {
@@ -66,7 +67,7 @@ struct MaxwellGlenLaw {
       h[RATE_OLD] = w_old;
       // the dashpot's work in this step: its force times its elongation
       if (tally) store->accumulate(n, Store::E_DAMP, f * (step.dv - dv_old));
-      if (f > c.ft) {    // breaks at the end of the step: its spring lets go
+      if (f > c.ft * (ft_factor ? ft_factor[n] : 1.0)) {    // breaks at the end of the step: its spring lets go
         store->set(n, Store::STATUS, Store::BROKEN);
         if (tally_break) store->accumulate(n, Store::E_BREAK, f * f * c.half_kinv);
         f = 0.0;
@@ -119,7 +120,7 @@ void BondIceViscoelastic::compute(int eflag, int vflag)
 
   const MaxwellGlenLaw law{coeffs.data(), glen.data(), store->r0_list(), store->status_list(),
                            store->values_list(), store, newstep, tally_energy && newstep,
-                           tally_energy != 0};
+                           tally_energy != 0, store->ft_factor_list()};
   bond_loop(law);
 }
 

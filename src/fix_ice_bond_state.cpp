@@ -25,7 +25,8 @@ using namespace FixConst;
 FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), blocks(nullptr), nmax_rows(0), maxlist(0), first_block(nullptr),
     second_block(nullptr), partner_is_ghost_copy(nullptr), r0_by_entry(nullptr),
-    status_by_entry(nullptr), extra_by_entry(nullptr), extra_dirty(false),
+    status_by_entry(nullptr), extra_by_entry(nullptr), ft_factor_by_entry(nullptr),
+    k_factor_by_entry(nullptr), extra_dirty(false),
     made_before_restart_atoms(false)
 {
   if (narg != 4)
@@ -41,7 +42,9 @@ FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
   if (atom->molecular != 1)
     error->all(FLERR, "Fix ice/bond/state requires an atom style with bonds (e.g. atom_style bond)");
 
-  nextra = nvalues - NVALUES_BRITTLE;
+  nstyle = nvalues;
+  factors = false;
+  nextra = nstyle - NVALUES_BRITTLE;
   stride = 1 + nvalues;
   nslot = MAX(1, atom->bond_per_atom);
   width = nslot * stride + NACCUM;
@@ -75,6 +78,8 @@ void FixIceBondState::free_lists()
   memory->destroy(status_by_entry);
   memory->destroy(partner_is_ghost_copy);
   memory->destroy(extra_by_entry);
+  memory->destroy(ft_factor_by_entry);
+  memory->destroy(k_factor_by_entry);
 }
 
 int FixIceBondState::setmask()
@@ -87,20 +92,22 @@ int FixIceBondState::setmask()
 void FixIceBondState::init()
 {
   const int want = MAX(1, atom->bond_per_atom);
-  if (want != nslot) set_slots(want);
+  if (want != nslot) relayout(want, nvalues);
 }
 
-void FixIceBondState::set_slots(int want)
+void FixIceBondState::relayout(int want, int want_values)
 {
   sync();
-  const int oldnslot = nslot, oldwidth = width;
+  const int oldnslot = nslot, oldwidth = width, oldstride = stride;
   std::vector<double> old((size_t) nmax_rows * oldwidth);
   for (int i = 0; i < nmax_rows; i++) std::copy(blocks[i], blocks[i] + oldwidth, old.begin() + (size_t) i * oldwidth);
   for (int i = 0; i < atom->nlocal; i++)
     for (int s = want; s < oldnslot; s++)
-      if (old[(size_t) i * oldwidth + s * stride] != 0.0)
+      if (old[(size_t) i * oldwidth + s * oldstride] != 0.0)
         error->one(FLERR, "Fix ice/bond/state: bonds per atom fell below the bonds an atom holds");
   nslot = want;
+  nvalues = want_values;
+  stride = 1 + nvalues;
   width = nslot * stride + NACCUM;
   const int nrows = nmax_rows;
   memory->destroy(blocks);
@@ -108,9 +115,18 @@ void FixIceBondState::set_slots(int want)
   grow_arrays(MAX(nrows, atom->nmax));
   for (int i = 0; i < nrows; i++) {
     const double *o = old.data() + (size_t) i * oldwidth;
-    for (int s = 0; s < MIN(nslot, oldnslot); s++) std::copy(o + s * stride, o + (s + 1) * stride, blocks[i] + s * stride);
-    std::copy(o + oldnslot * stride, o + oldwidth, blocks[i] + nslot * stride);
+    for (int s = 0; s < MIN(nslot, oldnslot); s++)
+      std::copy(o + s * oldstride, o + s * oldstride + MIN(stride, oldstride), blocks[i] + s * stride);
+    std::copy(o + oldnslot * oldstride, o + oldwidth, blocks[i] + nslot * stride);
   }
+  maxlist = 0;    // the lists are made again at the next neighbour-list build
+}
+
+void FixIceBondState::enable_factors()
+{
+  if (factors) return;
+  factors = true;
+  relayout(nslot, nstyle + 2);
 }
 
 // before atoms migrate: the blocks get the current values
@@ -224,6 +240,10 @@ void FixIceBondState::map_bondlist()
     memory->create(status_by_entry, maxlist, "ice/bond/state:status");
     memory->create(partner_is_ghost_copy, maxlist, "ice/bond/state:partner_is_ghost_copy");
     if (nextra > 0) memory->create(extra_by_entry, (bigint) nextra * maxlist, "ice/bond/state:extra");
+    if (factors) {
+      memory->create(ft_factor_by_entry, maxlist, "ice/bond/state:ft_factor");
+      memory->create(k_factor_by_entry, maxlist, "ice/bond/state:k_factor");
+    }
   }
 
   tagint *tag = atom->tag;
@@ -264,7 +284,13 @@ void FixIceBondState::map_bondlist()
     }
     r0_by_entry[n] = values[R0];
     status_by_entry[n] = (unsigned char) values[STATUS];
-    if (nextra > 0) std::copy(values + DELTA_V, values + nvalues, extra_by_entry + nextra * n);
+    if (nextra > 0) std::copy(values + DELTA_V, values + nstyle, extra_by_entry + nextra * n);
+    if (factors) {
+      // a factor not set (0) is 1
+      const double ff = values[nstyle + FACTOR_FT], kf = values[nstyle + FACTOR_K];
+      ft_factor_by_entry[n] = (ff != 0.0) ? ff : 1.0;
+      k_factor_by_entry[n] = (kf != 0.0) ? kf : 1.0;
+    }
   }
 }
 
@@ -323,15 +349,20 @@ int FixIceBondState::unpack_exchange(int nlocal, double *buf)
   return width;
 }
 
+// record: [0] its length, [1] -stride (negative: this layout), [2] slots, [3] values
+// of the bond style per bond, [4] 1 with the two factors after them, then the row
+static constexpr int RESTART_HEADER = 5;
+
 int FixIceBondState::pack_restart(int i, double *buf)
 {
   sync();
-  // [0] length of this record, [1] stride, [2] slots, then the row
-  buf[0] = width + 3;
-  buf[1] = stride;
+  buf[0] = width + RESTART_HEADER;
+  buf[1] = -stride;
   buf[2] = nslot;
-  std::copy(blocks[i], blocks[i] + width, buf + 3);
-  return width + 3;
+  buf[3] = nstyle;
+  buf[4] = factors ? 1.0 : 0.0;
+  std::copy(blocks[i], blocks[i] + width, buf + RESTART_HEADER);
+  return width + RESTART_HEADER;
 }
 
 void FixIceBondState::unpack_restart(int nlocal, int nth)
@@ -339,25 +370,38 @@ void FixIceBondState::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  const int oldstride = MAX(1, static_cast<int>(extra[nlocal][m + 1]));
-  const int oldnslot = static_cast<int>(extra[nlocal][m + 2]);
-  const double *buf = &extra[nlocal][m + 3];
+  const double *rec = &extra[nlocal][m];
+  // a record of the older layout (header of 3, no factors) has a positive stride
+  const bool layout5 = rec[1] < 0.0;
+  const int header = layout5 ? RESTART_HEADER : 3;
+  const int oldstride = MAX(1, static_cast<int>(std::fabs(rec[1])));
+  const int oldnslot = static_cast<int>(rec[2]);
+  const int oldnstyle = layout5 ? static_cast<int>(rec[3]) : oldstride - 1;
+  const bool oldfactors = layout5 && rec[4] != 0.0;
+  if (oldfactors && !factors) enable_factors();
+  const double *buf = rec + header;
   std::fill(blocks[nlocal], blocks[nlocal] + width, 0.0);
-  // slot by slot, so that a restart written with another nvalues still reads
-  for (int s = 0; s < MIN(nslot, oldnslot); s++)
-    for (int k = 0; k < MIN(stride, oldstride); k++) blocks[nlocal][s * stride + k] = buf[s * oldstride + k];
-  const int oldnaccum = static_cast<int>(extra[nlocal][m]) - 3 - oldnslot * oldstride;
+  // slot by slot, so that a restart written with other values per bond still reads:
+  // the partner tag and the style's values, then the factors
+  for (int s = 0; s < MIN(nslot, oldnslot); s++) {
+    double *to = blocks[nlocal] + s * stride;
+    const double *from = buf + s * oldstride;
+    for (int k = 0; k < 1 + MIN(nstyle, oldnstyle); k++) to[k] = from[k];
+    if (oldfactors)
+      for (int k = 0; k < 2; k++) to[1 + nstyle + k] = from[1 + oldnstyle + k];
+  }
+  const int oldnaccum = static_cast<int>(rec[0]) - header - oldnslot * oldstride;
   for (int k = 0; k < MIN(NACCUM, oldnaccum); k++) blocks[nlocal][nslot * stride + k] = buf[oldnslot * oldstride + k];
 }
 
 int FixIceBondState::size_restart(int /*nlocal*/)
 {
-  return width + 3;
+  return width + RESTART_HEADER;
 }
 
 int FixIceBondState::maxsize_restart()
 {
-  return width + 3;
+  return width + RESTART_HEADER;
 }
 
 /* the accumulators of the atoms that left the model (summed over the ranks) */

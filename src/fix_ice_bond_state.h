@@ -76,7 +76,17 @@ class FixIceBondState : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  int values_per_bond() const { return nvalues; }
+  int values_per_bond() const { return nstyle; }
+
+  // per-bond factors of the strength Ft and of the spring constant k (fix ice/field):
+  // two more values per bond after the style's own, made on request; 0 (unset) reads 1
+  void enable_factors();
+  bool has_factors() const { return factors; }
+  int factor_index(int which) const { return nstyle + which; }    // which: FACTOR_FT, FACTOR_K
+  enum { FACTOR_FT = 0, FACTOR_K = 1 };
+  // per bond-list entry (nullptr without factors)
+  const double *ft_factor_list() const { return ft_factor_by_entry; }
+  const double *k_factor_list() const { return k_factor_by_entry; }
   // made while read_restart reads the force fields, before it reads the atoms: the
   // bond style makes the store again at init, and it then reads the atoms' values
   void mark_made_before_restart_atoms() { made_before_restart_atoms = true; }
@@ -100,7 +110,8 @@ class FixIceBondState : public Fix {
     if (second_block[n] >= 0) blocks[0][second_block[n] + k] = value;
     if (k == R0) r0_by_entry[n] = value;
     if (k == STATUS) status_by_entry[n] = (unsigned char) value;
-    if (k >= DELTA_V && extra_by_entry) extra_by_entry[nextra * n + k - DELTA_V] = value;
+    if (k >= DELTA_V && k < nstyle && extra_by_entry) extra_by_entry[nextra * n + k - DELTA_V] = value;
+    if (factors && k >= nstyle) (k == nstyle ? ft_factor_by_entry : k_factor_by_entry)[n] = value;
   }
   // add to accumulator `which` of the local atoms of bond-list entry n: half to each
   // with newton_bond off, so that the two ranks that compute a bond count it once
@@ -130,8 +141,10 @@ class FixIceBondState : public Fix {
   void sync();    // the lists in bond-list order back to the blocks
 
  private:
-  int nvalues;      // values per bond
-  int nextra;       // nvalues - 2
+  int nstyle;       // values per bond of the bond style (R0, STATUS, its own)
+  bool factors;     // two factor values follow them (enable_factors())
+  int nvalues;      // values per bond: nstyle (+ 2 with factors)
+  int nextra;       // nstyle - 2
   int stride;       // 1 + nvalues
   int nslot;        // bond slots per atom
   int width;        // nslot * stride + NACCUM: one atom's row
@@ -145,13 +158,14 @@ class FixIceBondState : public Fix {
   double *r0_by_entry;
   unsigned char *status_by_entry;
   double *extra_by_entry;
+  double *ft_factor_by_entry, *k_factor_by_entry;
   bool extra_dirty;    // extra_by_entry holds values the blocks do not have yet
   bool made_before_restart_atoms;
   double departed_sums[NACCUM];
 
   int attach(int i, int m, tagint jtag);
+  void relayout(int want_slots, int want_values);    // keeps what the blocks hold
   void map_bondlist();
-  void set_slots(int n);
   void free_lists();
 };
 
