@@ -99,6 +99,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(src/bond_ice_brittle.cpp src/bond_ice_viscoelastic.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 endif()
 target_link_libraries(icelattice_styles PUBLIC MPI::MPI_CXX)
+# FFTW3 (fix ice/field): Debian's libfftw3-dev
+find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
+find_library(FFTW3_LIBRARY NAMES fftw3 REQUIRED)
+target_include_directories(icelattice_styles PUBLIC ${FFTW3_INCLUDE_DIR})
+target_link_libraries(icelattice_styles PUBLIC ${FFTW3_LIBRARY})
 
 # plugin for `plugin load` (and the Python registration)
 add_library(icelatticeplugin MODULE glue/icelattice_plugin.cpp $<TARGET_OBJECTS:icelattice_styles>)

@@ -11,6 +11,7 @@
 
 #include "bond_ice_brittle.h"
 #include "bond_ice_viscoelastic.h"
+#include "compute_ice_bond_local.h"
 #include "compute_ice_cracks.h"
 #include "compute_ice_cracks_atom.h"
 #include "compute_ice_energy.h"
@@ -19,6 +20,7 @@
 #include "fix_ice_clear.h"
 #include "fix_ice_contact_history.h"
 #include "fix_ice_drive.h"
+#include "fix_ice_field.h"
 #include "fix_ice_handover.h"
 #include "fix_ice_indenter.h"
 #include "fix_ice_water.h"
@@ -40,9 +42,11 @@
   ICE_FIX("ice/buoyancy", LAMMPS_NS::FixIceBuoyancy, "buoyancy and drag below a water line") \
   ICE_FIX("ice/water", LAMMPS_NS::FixIceWater, "water drag on a plan-view sheet")         \
   ICE_FIX("ice/clear", LAMMPS_NS::FixIceClear, "crushed ice leaves the model at a structure") \
+  ICE_FIX("ice/field", LAMMPS_NS::FixIceField, "random-field factors of bond strength or stiffness") \
   ICE_COMPUTE("ice/cracks", LAMMPS_NS::ComputeIceCracks, "broken bonds and crack length")      \
   ICE_COMPUTE("ice/cracks/atom", LAMMPS_NS::ComputeIceCracksAtom, "broken bonds per atom")    \
-  ICE_COMPUTE("ice/energy", LAMMPS_NS::ComputeIceEnergy, "energy dissipated by ice bonds")
+  ICE_COMPUTE("ice/energy", LAMMPS_NS::ComputeIceEnergy, "energy dissipated by ice bonds")       \
+  ICE_COMPUTE("ice/bond/local", LAMMPS_NS::ComputeIceBondLocal, "per-bond strength, stiffness, r0, state")
 
 template <class T> LAMMPS_NS::Bond *icelattice_bond_creator(LAMMPS_NS::LAMMPS *lmp)
 {
