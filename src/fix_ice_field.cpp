@@ -5,7 +5,7 @@
    fix ID group ice/field property P dist D value corr L seed S [kernel K] [grid DX]
 
    P: ft | k; D: weibull M | lognormal COV | normal COV; L >= 0; S > 0 (integer);
-   K: gaussian (default) | exponential; DX: grid spacing (default L/4).
+   K: gaussian (default) | exponential; DX: grid spacing (default L/8, at most L/4).
    Every bond with both atoms in the group gets the factor f (unit mean) of
    the field at its mid-point, at the first setup that sees the bond; the
    bond styles multiply its Ft or k by f. Global vector: [1] mean, [2]

@@ -53,6 +53,8 @@ if [ "${RUN:-yes}" = yes ]; then
             echo "peak_plain_s0.4_seed$s -var sigt 0.4e6 -var dmax 0.3 -var seed $s -var budget no $OFF -var erest 1.0" >> "$jobs" ;;
         esac
     done
+    # no trailing blanks: xargs -L 1 would join such a line to the next
+    sed -i 's/[[:space:]]*$//' "$jobs"
     # shellcheck disable=SC2016
     xargs -P "$NPAR" -L 1 sh -c 'name=$1; shift; t0=$(date +%s); '"$LMP"' -in in.indentation -var out $name.dat -log log.$name -echo none -screen none "$@"; echo "$name: $(($(date +%s)-t0)) s"' sh < "$jobs"
 fi
