@@ -88,6 +88,7 @@ BondIceViscoelastic::BondIceViscoelastic(LAMMPS *lmp) :
     IceBondBase(lmp, "ice/viscoelastic", Store::NVALUES_VISCOELASTIC), k(nullptr), B(nullptr),
     nexp(nullptr), ft(nullptr), tol(IceLattice::MaxwellGlen::TOL_DEFAULT)
 {
+  check_stretch = true;    // of the spring alone: creep does not trip it
   writedata = 1;
 }
 

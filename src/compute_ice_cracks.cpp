@@ -56,6 +56,8 @@ void ComputeIceCracks::compute_vector()
   int **bond_type = atom->bond_type;
   tagint **bond_atom = atom->bond_atom;
 
+  // another bond style (one that replaced an IceLattice style) knows no broken bonds
+  if (!dynamic_cast<IceBondBase *>(force->bond)) state = nullptr;
   double local[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;

@@ -240,6 +240,23 @@ void FixIceBuoyancy::current_gravity()
 
 void FixIceBuoyancy::setup(int /*vflag*/)
 {
+  // the drag is explicit: a fully submerged node of mass m loses CL dt / m of its
+  // velocity per step; at 2 and above the velocity grows instead (check the lightest)
+  if (cl > 0.0) {
+    double mlocal = HUGE_VAL, mmin = HUGE_VAL;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit) mlocal = MIN(mlocal, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
+    MPI_Allreduce(&mlocal, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
+    const double r = (mmin < HUGE_VAL && mmin > 0.0) ? cl * update->dt * force->ftm2v / mmin : 0.0;
+    if (r >= 1.0)
+      error->all(FLERR,
+                 "Fix ice/buoyancy {}: drag CL = {} with timestep {} and node mass {}: CL dt / m = {:.3g} "
+                 ">= 1, the explicit drag would go unstable; reduce the timestep or CL",
+                 id, cl, update->dt, mmin, r);
+    if (r > 0.1 && comm->me == 0)
+      error->warning(FLERR, "Fix ice/buoyancy {}: CL dt / m = {:.3g} > 0.1: the drag is resolved coarsely in time",
+                     id, r);
+  }
   if (gset > 0.0 && !gravity_id.empty() && comm->me == 0) {
     const int ig = modify->find_fix(gravity_id);
     Fix *grav = (ig >= 0) ? modify->fix[ig] : nullptr;

@@ -112,6 +112,8 @@ void FixIceClear::init()
     if (strstr(modify->fix[k]->style, "NEIGH_HISTORY") || strcmp(modify->fix[k]->id, "ICE_CONTACT_HISTORY") == 0)
       error->all(FLERR, "Fix ice/clear: define it after pair_style ice/contact (fix {} must come first)",
                  modify->fix[k]->id);
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix ice/clear does not support run_style respa");
   marked = false;
   next_reneighbor = -1;
 }

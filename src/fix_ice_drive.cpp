@@ -19,6 +19,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "ice_args.h"
@@ -58,6 +59,13 @@ FixIceDrive::FixIceDrive(LAMMPS *lmp, int narg, char **arg) :
   }
   if (!driven[0] && !driven[1] && !driven[2])
     error->all(FLERR, "Fix ice/drive: all velocity components are NULL: nothing to drive (use fix nve)");
+  if (domain->dimension == 2 && driven[2] && vel[2] != 0.0)
+    error->all(FLERR, "Fix ice/drive: in a 2-D run the z velocity must be NULL or 0, got {} (it would move "
+                      "the atoms out of the plane)", arg[5]);
+  for (int d = 0; d < 3; d++)
+    if (driven[d] && !std::isfinite(vel[d] * vel[d]))
+      error->all(FLERR, "Fix ice/drive: velocity component {} = {} is too large: its kinetic energy "
+                        "overflows a double", "xyz"[d], arg[3 + d]);
 
   time_integrate = 1;
   vector_flag = 1;

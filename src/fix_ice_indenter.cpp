@@ -48,6 +48,13 @@ FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
   b0[1] = args.number("y2", arg[7]);
   law.kn = args.number("kn", arg[9], args.POSITIVE);
   double kt = -1.0;
+  {
+    const double ex = b0[0] - a0[0], ey = b0[1] - a0[1];
+    if (!std::isfinite(ex * ex + ey * ey))
+      error->all(FLERR, "Fix ice/indenter: the segment ({},{})-({},{}) is too long: its squared length "
+                        "overflows a double (give a length below about 1e150)",
+                 arg[4], arg[5], arg[6], arg[7]);
+  }
   if (std::hypot(b0[0] - a0[0], b0[1] - a0[1]) <= 0.0)
     error->all(FLERR, "Fix ice/indenter: the segment ({},{})-({},{}) has zero length", arg[4],
                arg[5], arg[6], arg[7]);
@@ -127,6 +134,8 @@ void FixIceIndenter::init()
     shiftstep = update->ntimestep;
     dtlast = update->dt;
   }
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix ice/indenter does not support run_style respa");
   if (group->count(igroup) == 0)
     error->warning(FLERR, "Fix ice/indenter {}: group {} has no atoms", id, group->names[igroup]);
   if (domain->dimension != 2 && comm->me == 0)

@@ -15,6 +15,8 @@
 #include "thermo.h"
 #include "update.h"
 
+#include <cmath>
+
 #include <cstring>
 #include <string>
 
@@ -156,13 +158,42 @@ void IceBondBase::init_style()
 
   report_time_step();
 
-  // the store: made again after read_restart (it then reads the atoms' values), or
-  // by this style if another command deleted it
-  store = find_store(modify);
-  if (store && store->awaits_restart_atoms())
+  // minimization: its line searches take trial steps, and a bond broken in one stays
+  // broken; refuse it where bonds can break
+  if (update->whichflag == 2) {
+    int dim = 0;
+    auto *ft = static_cast<double *>(extract("Ft", dim));
+    for (int t = 1; ft && t <= atom->nbondtypes; t++)
+      if (std::isfinite(ft[t]))
+        error->all(FLERR,
+                   "Bond style {}: minimize with breakable bonds (bond type {} has Ft = {}) is not "
+                   "supported: the line search's trial steps would break bonds for good. Minimize "
+                   "with Ft inf, or relax with damped dynamics (run with fix viscous)",
+                   style_name, t, ft[t]);
+  }
+
+  // the store: made again after read_restart (it then reads the atoms' values); if
+  // another command deleted it (unfix), the damage and rest lengths it held are gone
+  FixIceBondState *found = find_store(modify);
+  if (store && !found && made_store)
+    error->all(FLERR,
+               "Bond style {}: its per-bond state (fix {}) was deleted, and with it the bonds' "
+               "rest lengths and damage: do not unfix {} (write a restart file to keep the state)",
+               style_name, FixIceBondState::ID, FixIceBondState::ID);
+  store = found;
+  const bool restarted = store && store->awaits_restart_atoms();
+  if (restarted)
     modify->add_fix(fmt::format("{} all ice/bond/state {}", FixIceBondState::ID,
                                 MAX(store->values_per_bond(), nvalues_needed)));
   make_store();
+  made_store = true;
+  if (!restarted && store->values_per_bond() > nvalues_needed)
+    error->all(FLERR,
+               "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
+               "created with {} by an earlier bond style of this input: switching from "
+               "ice/viscoelastic to ice/brittle between runs is not supported (it would drop the "
+               "creep history; write a restart file and read it in a new input)",
+               style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond());
   if (store->values_per_bond() < nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
@@ -218,6 +249,9 @@ void IceBondBase::check_bonds()
   double **x = atom->x;
   const double *r0 = store->r0_list();
   const unsigned char *status = store->status_list();
+  // ice/viscoelastic: the spring's own stretch, its viscous elongation (creep) taken off
+  const int nextra = store->extra_per_bond();
+  const double *extra = (nextra > 0) ? store->values_list() : nullptr;
   for (int n = 0; n < nbondlist; n++) {
     if (status[n] != FixIceBondState::INTACT || bondlist[n][2] <= 0) continue;
     const int i1 = bondlist[n][0], i2 = bondlist[n][1];
@@ -225,10 +259,10 @@ void IceBondBase::check_bonds()
     const double dely = x[i1][1] - x[i2][1];
     const double delz = x[i1][2] - x[i2][2];
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
-    const double stretch = fabs(r - r0[n]);
+    const double stretch = fabs(r - r0[n] - (extra ? extra[nextra * n] : 0.0));
     if (!(stretch <= BLOWUP * r0[n] + BLOWUP_ABS))
       error->one(FLERR,
-                 "Bond style {}: intact bond {}-{} is {} long, stretched by {:.3g} "
+                 "Bond style {}: intact bond {}-{} is {} long, its spring stretched by {:.3g} "
                  "times its rest length, at step {}: the run has gone unstable. The likely cause is a "
                  "time step above the critical one (see the bond style's 'critical time step' line "
                  "at setup): reduce the timestep, or raise the node masses or lower the stiffness",
@@ -249,16 +283,17 @@ void IceBondBase::report_time_step()
   double kmax = 0.0;
   for (int t = 1; t <= atom->nbondtypes; t++) kmax = MAX(kmax, stiffness(t));
   if (kmax <= 0.0 || !atom->nspecial) return;
+  // max(bonded neighbours / m), kept apart from kmax so that a huge k does not overflow
   double local = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    if (m > 0.0) local = MAX(local, atom->nspecial[i][0] * kmax / m);
+    if (m > 0.0) local = MAX(local, atom->nspecial[i][0] / m);
   }
   double worst = 0.0;
   MPI_Allreduce(&local, &worst, 1, MPI_DOUBLE, MPI_MAX, world);
   if (worst <= 0.0) return;
   // acceleration = force / mass x ftm2v (1 in units si)
-  const double dtcrit = 2.0 / sqrt(2.0 * worst * force->ftm2v);
+  const double dtcrit = 2.0 / (sqrt(2.0 * worst * force->ftm2v) * sqrt(kmax));
   const double ratio = update->dt / dtcrit;
   if (comm->me == 0) {
     utils::logmesg(lmp, "Bond style {}: critical time step (safe bound 2/sqrt(2 max(sum k)/m)) = {:.4g}; "

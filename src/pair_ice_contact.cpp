@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -252,6 +253,43 @@ void PairIceContact::coeff(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   the contact springs against the time step, for the lightest pair of each
+   pair of types: velocity Verlet on a spring kn between two masses is stable
+   for dt < 2 sqrt(m_eff / kn), the dashpot for C dt / m_eff < 2; a warning
+   names the pair of types
+------------------------------------------------------------------------- */
+
+void PairIceContact::check_time_step()
+{
+  const int n = atom->ntypes;
+  std::vector<double> mtype(n + 1, HUGE_VAL);
+  if (atom->rmass) {
+    double mlocal = HUGE_VAL, mmin = HUGE_VAL;
+    for (int i = 0; i < atom->nlocal; i++) mlocal = MIN(mlocal, atom->rmass[i]);
+    MPI_Allreduce(&mlocal, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
+    for (int t = 1; t <= n; t++) mtype[t] = mmin;
+  } else {
+    for (int t = 1; t <= n; t++) mtype[t] = atom->mass[t];
+  }
+  const double dtn = update->dt;
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      if (!setflag[i][j] || !(mtype[i] < HUGE_VAL) || !(mtype[j] < HUGE_VAL)) continue;
+      const Contact &c = contact[i][j];
+      const double meff = mtype[i] * mtype[j] / (mtype[i] + mtype[j]) / force->ftm2v;
+      if (!(meff > 0.0)) continue;
+      const double dtcrit = (c.law.kn > 0.0) ? 2.0 * sqrt(meff) / sqrt(c.law.kn) : HUGE_VAL;
+      const double damp = c.law.damp * dtn / meff;
+      if ((dtn > dtcrit || damp >= 2.0) && comm->me == 0)
+        error->warning(FLERR,
+                       "Pair style ice/contact: types {} {}: timestep {:.4g} against the contact's critical "
+                       "time step 2 sqrt(m_eff/kn) = {:.4g} and damping C dt / m_eff = {:.3g} (must be < 2): "
+                       "the contact is unstable; reduce the timestep, kn or C",
+                       i, j, dtn, dtcrit, damp);
+    }
+}
+
 void PairIceContact::init_style()
 {
   // a bonded pair must never get a bond force and a contact force at once
@@ -265,6 +303,10 @@ void PairIceContact::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style ice/contact needs the velocities of ghost atoms: add 'comm_modify vel yes'");
   if (atom->tag_enable == 0) error->all(FLERR, "Pair style ice/contact requires atom IDs");
+  if (offset_flag)
+    error->all(FLERR, "Pair style ice/contact: pair_modify shift does not apply (a contact has no "
+                      "energy beyond its contact distance)");
+  check_time_step();
 
   IceLattice::request_history_list(neighbor, this, instance_me);
   dt = update->dt;

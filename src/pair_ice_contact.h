@@ -24,6 +24,7 @@ class PairIceContact : public Pair {
   void compute(int, int) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
+  void check_time_step();
   void init_style() override;
   double init_one(int, int) override;
   void write_restart(FILE *) override;
@@ -44,8 +45,8 @@ class PairIceContact : public Pair {
   double dt;
   double dissipated[2];       // this rank: [0] normal dashpot, [1] friction slip (J)
   class FixNeighHistory *fix_history;
-  std::string history_id;
-  bool limit_damping;         // pair_style keyword: clip the normal force at 0     // ID of the FixNeighHistory (the tangential springs)
+  std::string history_id;     // ID of the FixNeighHistory (the tangential springs)
+  bool limit_damping;         // pair_style keyword: clip the normal force at 0
 
   void allocate();
   double *find_history(int, int, double &sign);

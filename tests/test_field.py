@@ -15,7 +15,7 @@ import os
 
 import numpy as np
 
-from icetest import LATTICE, check, finish, run, workdir
+from icetest import LATTICE, check, finish, run, two_atoms, workdir
 
 wd = workdir("field")
 NX, NY = 120, 140      # 120 x 70 rows: 8400 nodes, about 24800 bonds
@@ -169,18 +169,7 @@ rows = rows[np.lexsort((rows[:, 1], rows[:, 0]))]
 check(np.array_equal(one[:, :5], rows[:, :5]), "restart (without the fix in the new input) keeps the factors and r0")
 
 # the bond styles use the factor: two atoms, Ft = 1e5 N, factor f: breaks at f Ft
-two_deck = """
-units si
-dimension 2
-boundary f f p
-atom_style bond
-atom_modify map array
-region box block -5 5 -5 5 -0.5 0.5
-create_box 1 box bond/types 1 extra/bond/per/atom 1
-create_atoms 1 single 0.0 0.0 0.0 units box
-create_atoms 1 single 1.0 0.0 0.0 units box
-mass 1 1.0e3
-create_bonds single/bond 1 1 2
+two_deck = two_atoms(mass=1.0e3).replace("boundary s s p", "boundary f f p") + """
 bond_style ice/brittle
 bond_coeff 1 1.0e9 0.0 1.0e5
 fix fld all ice/field property ft dist lognormal 0.5 corr 0 seed 77
