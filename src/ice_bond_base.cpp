@@ -25,6 +25,8 @@ using namespace LAMMPS_NS;
 // a broken or intact element whose spring is stretched or compressed by more than
 // BLOWUP r0 + BLOWUP_ABS: no ice element survives that, the run has gone unstable
 static constexpr double BLOWUP = 10.0, BLOWUP_ABS = 1e-6;
+// ... or part faster than BLOWUP_SPEED r0 sqrt(k/m) (1000 x the element's speed scale)
+static constexpr double BLOWUP_SPEED = 1000.0;
 
 IceBondBase::IceBondBase(LAMMPS *lmp, const char *style, int nvalues) :
     Bond(lmp), tally_energy(0), style_name(style), nvalues_needed(nvalues), store(nullptr),
@@ -187,7 +189,11 @@ void IceBondBase::init_style()
                                 MAX(store->values_per_bond(), nvalues_needed)));
   make_store();
   made_store = true;
-  if (!restarted && store->values_per_bond() > nvalues_needed)
+  const bool store_accepted_before = store_accepted;
+  store_accepted = true;
+  // (checked at the first init of this style only: a restart of the other style read
+  // in a new input may continue with this one)
+  if (!restarted && !store_accepted_before && store->values_per_bond() > nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
                "created with {} by an earlier bond style of this input: switching from "
@@ -251,6 +257,10 @@ void IceBondBase::check_bonds()
   const unsigned char *status = store->status_list();
   // ice/viscoelastic: the spring's own stretch, its viscous elongation (creep) taken off
   const int nextra = store->extra_per_bond();
+  const int nlocal = atom->nlocal;
+  double **v = atom->v;
+  const double *rmass = atom->rmass, *mass = atom->mass;
+  const int *type = atom->type;
   const double *extra = (nextra > 0) ? store->values_list() : nullptr;
   for (int n = 0; n < nbondlist; n++) {
     if (status[n] != FixIceBondState::INTACT || bondlist[n][2] <= 0) continue;
@@ -260,6 +270,22 @@ void IceBondBase::check_bonds()
     const double delz = x[i1][2] - x[i2][2];
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
     const double stretch = fabs(r - r0[n] - (extra ? extra[nextra * n] : 0.0));
+    // the atoms part at a speed no ice lattice reaches: BLOWUP_SPEED times the speed
+    // scale r0 sqrt(k/m) of the element (local pairs: ghost velocities may be absent).
+    // Creep, however large, stays below it; an unstable integration does not
+    if (i2 < nlocal && r0[n] > 0.0) {
+      const double m1 = rmass ? rmass[i1] : mass[type[i1]], m2 = rmass ? rmass[i2] : mass[type[i2]];
+      const double scale = r0[n] * sqrt(stiffness(bondlist[n][2]) * force->ftm2v / MIN(m1, m2));
+      const double dvx = v[i1][0] - v[i2][0], dvy = v[i1][1] - v[i2][1], dvz = v[i1][2] - v[i2][2];
+      const double speed = sqrt(dvx * dvx + dvy * dvy + dvz * dvz);
+      if (!(speed <= BLOWUP_SPEED * scale))
+        error->one(FLERR,
+                   "Bond style {}: the atoms of intact bond {}-{} part at {:.4g} (velocity units), "
+                   "{:.3g} times the element's speed scale r0 sqrt(k/m) = {:.4g}, at step {}: the run "
+                   "has gone unstable. The likely cause is a time step above the critical one (see the "
+                   "bond style's 'critical time step' line at setup): reduce the timestep",
+                   style_name, tag[i1], tag[i2], speed, speed / scale, scale, update->ntimestep);
+    }
     if (!(stretch <= BLOWUP * r0[n] + BLOWUP_ABS))
       error->one(FLERR,
                  "Bond style {}: intact bond {}-{} is {} long, its spring stretched by {:.3g} "

@@ -60,6 +60,7 @@ class IceBondBase : public Bond {
   // up (set by ice/brittle; a visco-elastic element may creep that far)
   bool check_stretch;
   bool made_store = false;    // this style has made or found its store at an init
+  bool store_accepted = false;    // its layout was accepted at an init of this style
   bool needs_ghost_velocity;   // set by the style's init_style() before calling ours
   bigint laststep;             // the step of the last force computation (-1: none yet)
   double lastdt;               // and the time step it advanced the state by
@@ -97,7 +98,6 @@ class IceBondBase : public Bond {
 
 template <class Law> void IceBondBase::bond_loop(const Law &law)
 {
-  if (neighbor->ago == 0) check_bonds();
   if (evflag) {
     if (force->newton_bond) bond_loop_for<Law, 1, 1>(law);
     else bond_loop_for<Law, 1, 0>(law);
@@ -105,6 +105,8 @@ template <class Law> void IceBondBase::bond_loop(const Law &law)
     if (force->newton_bond) bond_loop_for<Law, 0, 1>(law);
     else bond_loop_for<Law, 0, 0>(law);
   }
+  // after the step's forces: ice/viscoelastic's viscous elongation is that of this step
+  if (neighbor->ago == 0) check_bonds();
 }
 
 template <class Law, int EVFLAG, int NEWTON_BOND> void IceBondBase::bond_loop_for(const Law &law)

@@ -51,7 +51,7 @@ fix n mid nve
 fix e all enforce2d
 timestep 1.0
 run 100
-""", ["ice/viscoelastic", "spring stretched", "unstable"], {"style": "ice/viscoelastic", "coeffs": "1e9 1.9e7 3 inf"})
+""", ["ice/viscoelastic", "intact bond", "unstable"], {"style": "ice/viscoelastic", "coeffs": "1e9 1.9e7 3 inf"})
 # 5. minimize with breakable bonds
 expect("minimize with breakable bonds", BRITTLE + """fix hold bot setforce 0 0 0
 fix pull top addforce 0 1e5 0
