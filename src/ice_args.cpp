@@ -10,6 +10,7 @@
 #include "utils.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 
@@ -50,7 +51,9 @@ double ArgParser::read(const std::string &what, const char *arg, Range range, bo
     return std::numeric_limits<double>::infinity();
   const char *alternative = inf_allowed ? " or 'inf'" : "";
   if (!utils::is_double(text)) fail(fmt::format("{} must be a number{}, got '{}'", what, alternative, text));
-  const double value = utils::numeric(FLERR, text.c_str(), false, lmp);
+  // strtod, not utils::numeric: newer LAMMPS versions stop on an out-of-range number
+  // with a message that does not name the argument
+  const double value = std::strtod(text.c_str(), nullptr);
   if (!std::isfinite(value))
     fail(fmt::format("{} must be a number within the range of double precision{}, got '{}'", what,
                      alternative, text));

@@ -177,17 +177,17 @@ compute bl all ice/bond/local ft broken
 compute cr all ice/cracks
 group right id 2
 fix p right move linear 1.0e-4 0.0 0.0
-compute bf all bond/local force
-compute bfm all reduce min c_bf
+variable x2 equal x[2]
 timestep 1.0e-3
 thermo 1
-thermo_style custom step c_cr[1] c_bfm
+thermo_style custom step c_cr[1] v_x2
 thermo_modify format float %.10g
 run 2500
 """
 _, out = run(two_deck, wd)
 lines = [l.split() for l in out.splitlines() if l.strip() and l.split()[0].isdigit() and len(l.split()) == 3]
-fmax = max(-float(l[2]) for l in lines)    # bond/local force: negative in tension
+# the spring's force k (x2 - r0), r0 = 1 m, at the last step before the break
+fmax = max(1.0e9 * (float(l[2]) - 1.0) for l in lines if float(l[1]) < 1)
 broke = [int(l[0]) for l in lines if float(l[1]) >= 1]
 ft_bond = float([l for l in out.splitlines() if "factor of Ft" in l][0].split("mean")[1].split(",")[0])
 print(f"one bond: factor {ft_bond:.6f}, largest force {fmax:.6e} N before it broke at step {broke[0] if broke else None}")
