@@ -213,6 +213,12 @@ void FixIceField::assign()
                      "spacing {:.4g}, in {:.3g} s; negative spectral mass of the embedding {:.2e}\n",
                      id, field_grid.n[0], field_grid.n[1], dim == 3 ? field_grid.n[2] : 1, field_grid.nfft[0],
                      field_grid.nfft[1], dim == 3 ? field_grid.nfft[2] : 1, field_grid.dx[0], MPI_Wtime() - t0, neg);
+    if (neg > 1.0e-3 && comm->me == 0)
+      error->warning(FLERR,
+                     "Fix ice/field {}: the embedding's spectrum is {:.2g} negative (clipped): the "
+                     "field's correlation is approximate; a periodic box side shorter than about 6 "
+                     "correlation lengths does this",
+                     id, neg);
   }
 
   for (const int n : todo) {
