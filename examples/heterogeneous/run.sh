@@ -16,7 +16,8 @@
 #   width    indentation peak against the indentor width w = 3, 6, 12 m, homogeneous and
 #            Weibull m = 7.7 and 18.5 (potentials/flaws_aly2019.field), corr 0
 # Settings: LMP, NPAR (runs at a time, default 2), SEEDS (default "1 2 3 4 5 6"),
-# WIDTHS (part width, default "3 6 12"; 24 runs on a 200 x 240 sheet, about 80 s a run).
+# WIDTHS (part width, default "3 6 12"; 24 runs on a 200 x 240 sheet, about 60 s a run,
+# 48 on 400 x 480 to d = 0.5 m, about 7 min a run).
 # The validation tables used SEEDS="$(seq -s ' ' 1 24)" for 3, 6, 12 m and 1-8 for 24 m.
 set -e
 cd "$(dirname "$0")"
@@ -51,10 +52,16 @@ if [ "${RUN:-yes}" = yes ]; then
         width)
             for s in $SEEDS; do for w in ${WIDTHS:-3 6 12}; do
                 # the sheet grows with the indentor from 12 m on (w / sheet width 0.12)
-                case $w in 12) g="-var nx 100 -var ny 120" ;; 24) g="-var nx 200 -var ny 240" ;; *) g="" ;; esac
-                echo "wid_h_w${w}_seed$s $IND -var dmax 0.3 $PLAIN -var seed $s -var w $w $g" >> "$jobs"
+                d=0.3
+                case $w in
+                    12) g="-var nx 100 -var ny 120" ;;
+                    24) g="-var nx 200 -var ny 240" ;;
+                    48) g="-var nx 400 -var ny 480"; d=0.5 ;;    # its peak comes later
+                    *) g="" ;;
+                esac
+                echo "wid_h_w${w}_seed$s $IND -var dmax $d $PLAIN -var seed $s -var w $w $g" >> "$jobs"
                 for m in 7.7 18.5; do
-                    echo "wid_m${m}_w${w}_seed$s $IND -var dmax 0.3 $PLAIN -var seed $s -var w $w $g -var field yes -var fdist weibull -var fvalue $m -var fseed $s" >> "$jobs"
+                    echo "wid_m${m}_w${w}_seed$s $IND -var dmax $d $PLAIN -var seed $s -var w $w $g -var field yes -var fdist weibull -var fvalue $m -var fseed $s" >> "$jobs"
                 done
             done; done ;;
         esac
