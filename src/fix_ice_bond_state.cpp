@@ -12,6 +12,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "ice_restart.h"
 #include "memory.h"
 #include "neighbor.h"
 
@@ -408,17 +409,10 @@ int FixIceBondState::maxsize_restart()
 
 void FixIceBondState::write_restart(FILE *fp)
 {
-  double total[NACCUM];
-  MPI_Allreduce(departed_sums, total, NACCUM, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    int size = NACCUM * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(total, sizeof(double), NACCUM, fp);
-  }
+  IceLattice::write_rank_sums(fp, world, comm->me, departed_sums, NACCUM);
 }
 
 void FixIceBondState::restart(char *buf)
 {
-  auto list = (double *) buf;
-  for (int k = 0; k < NACCUM; k++) departed_sums[k] = (comm->me == 0) ? list[k] : 0.0;
+  IceLattice::read_rank_sums(buf, comm->me, departed_sums, NACCUM);
 }

@@ -29,6 +29,7 @@
 #include "error.h"
 #include "force.h"
 #include "ice_args.h"
+#include "ice_restart.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
@@ -394,20 +395,15 @@ double FixIceBuoyancy::compute_vector(int n)
 
 void FixIceBuoyancy::write_restart(FILE *fp)
 {
-  // the energy dissipated by drag so far (the sum of all ranks)
-  double total = 0.0;
+  // the energy dissipated by drag so far
   const double mine = drag_work.dissipated();
-  MPI_Allreduce(&mine, &total, 1, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    int size = sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(&total, sizeof(double), 1, fp);
-  }
+  IceLattice::write_rank_sums(fp, world, comm->me, &mine, 1);
 }
 
 void FixIceBuoyancy::restart(char *buf)
 {
-  auto list = (double *) buf;
-  drag_work.set_dissipated((comm->me == 0) ? list[0] : 0.0);    // the ranks' shares add up to the total
+  double mine;
+  IceLattice::read_rank_sums(buf, comm->me, &mine, 1);
+  drag_work.set_dissipated(mine);
   force_flag = 0;
 }

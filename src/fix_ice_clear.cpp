@@ -32,6 +32,7 @@
 #include "ice_args.h"
 #include "ice_bond_base.h"
 #include "ice_compat.h"
+#include "ice_restart.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -310,19 +311,12 @@ double FixIceClear::compute_vector(int n)
 
 void FixIceClear::write_restart(FILE *fp)
 {
-  double all[3];
-  MPI_Allreduce(removed, all, 3, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    int size = 3 * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(all, sizeof(double), 3, fp);
-  }
+  IceLattice::write_rank_sums(fp, world, comm->me, removed, 3);
 }
 
 void FixIceClear::restart(char *buf)
 {
-  auto list = (double *) buf;
-  for (int k = 0; k < 3; k++) removed[k] = (comm->me == 0) ? list[k] : 0.0;
+  IceLattice::read_rank_sums(buf, comm->me, removed, 3);
 }
 
 int FixIceClear::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)

@@ -6,6 +6,7 @@
 #include "fix_ice_contact_history.h"
 
 #include "comm.h"
+#include "ice_restart.h"
 #include "pair.h"
 #include "update.h"
 
@@ -20,14 +21,9 @@ FixIceContactHistory::FixIceContactHistory(LAMMPS *lmp, int narg, char **arg) :
 void FixIceContactHistory::write_restart(FILE *fp)
 {
   if (update->whichflag != 0) pre_exchange();
-  double mine[2] = {0.0, 0.0}, all[2];
+  double mine[2] = {0.0, 0.0};
   if (pair && pair->pvector) mine[0] = pair->pvector[0], mine[1] = pair->pvector[1];
-  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    int size = 2 * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(all, sizeof(double), 2, fp);
-  }
+  IceLattice::write_rank_sums(fp, world, comm->me, mine, 2);
 }
 
 void FixIceContactHistory::restart(char *buf)

@@ -20,6 +20,7 @@
 #include "domain.h"
 #include "error.h"
 #include "ice_args.h"
+#include "ice_restart.h"
 #include "update.h"
 
 #include <cmath>
@@ -123,19 +124,14 @@ double FixIceWater::compute_vector(int n)
 
 void FixIceWater::write_restart(FILE *fp)
 {
-  double total = 0.0;
   const double mine = drag_work.dissipated();
-  MPI_Allreduce(&mine, &total, 1, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    int size = sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(&total, sizeof(double), 1, fp);
-  }
+  IceLattice::write_rank_sums(fp, world, comm->me, &mine, 1);
 }
 
 void FixIceWater::restart(char *buf)
 {
-  auto list = (double *) buf;
-  drag_work.set_dissipated((comm->me == 0) ? list[0] : 0.0);
+  double mine;
+  IceLattice::read_rank_sums(buf, comm->me, &mine, 1);
+  drag_work.set_dissipated(mine);
   force_flag = 0;
 }

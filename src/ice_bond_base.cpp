@@ -177,7 +177,7 @@ void IceBondBase::init_style()
   // the store: made again after read_restart (it then reads the atoms' values); if
   // another command deleted it (unfix), the damage and rest lengths it held are gone
   FixIceBondState *found = find_store(modify);
-  if (store && !found && made_store)
+  if (store && !found && initialized)
     error->all(FLERR,
                "Bond style {}: its per-bond state (fix {}) was deleted, and with it the bonds' "
                "rest lengths and damage: do not unfix {} (write a restart file to keep the state)",
@@ -188,12 +188,9 @@ void IceBondBase::init_style()
     modify->add_fix(fmt::format("{} all ice/bond/state {}", FixIceBondState::ID,
                                 MAX(store->values_per_bond(), nvalues_needed)));
   make_store();
-  made_store = true;
-  const bool store_accepted_before = store_accepted;
-  store_accepted = true;
   // (checked at the first init of this style only: a restart of the other style read
   // in a new input may continue with this one)
-  if (!restarted && !store_accepted_before && store->values_per_bond() > nvalues_needed)
+  if (!restarted && !initialized && store->values_per_bond() > nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
                "created with {} by an earlier bond style of this input: switching from "
@@ -207,6 +204,7 @@ void IceBondBase::init_style()
                "ice/brittle to ice/viscoelastic between runs is not supported (write a "
                "restart file and read it in a new input)",
                style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond());
+  initialized = true;
 
   // with contacts between fragments, broken bonds whose atoms separate are handed over
   const int ihandover = modify->find_fix(FixIceHandover::ID);

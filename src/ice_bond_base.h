@@ -59,8 +59,7 @@ class IceBondBase : public Bond {
   // an intact element stretched or compressed by more than 10 r0 means the run blew
   // up (set by ice/brittle; a visco-elastic element may creep that far)
   bool check_stretch;
-  bool made_store = false;    // this style has made or found its store at an init
-  bool store_accepted = false;    // its layout was accepted at an init of this style
+  bool initialized = false;    // this style has taken its store at an init
   bool needs_ghost_velocity;   // set by the style's init_style() before calling ours
   bigint laststep;             // the step of the last force computation (-1: none yet)
   double lastdt;               // and the time step it advanced the state by

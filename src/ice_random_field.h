@@ -63,8 +63,6 @@ class RandomField {
   void release() { std::vector<double>().swap(values); }
   // the field at x (multilinear interpolation, scaled to unit variance)
   double sample(const double x[3]) const;
-  const Grid &grid() const { return g; }
-  const std::vector<double> &data() const { return values; }
 
  private:
   FieldSpec spec;

@@ -22,29 +22,13 @@ import matplotlib.pyplot as plt    # noqa: E402
 from matplotlib.collections import LineCollection    # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lammps_dump import read_dump    # noqa: E402
 from sustained_figures import first_peak    # noqa: E402
 
 
 def frames(path):
-    """LAMMPS dump (local or custom) -> list of (step, header, array)"""
-    out = []
-    with open(path) as f:
-        lines = f.read().splitlines()
-    k = 0
-    while k < len(lines):
-        if lines[k].startswith("ITEM: TIMESTEP"):
-            step = int(lines[k + 1])
-            n = int(lines[k + 3])
-            j = k + 4
-            while not lines[j].startswith("ITEM: ENTRIES") and not lines[j].startswith("ITEM: ATOMS"):
-                j += 1
-            head = lines[j].split()[2:]
-            data = np.array([[float(v) for v in line.split()] for line in lines[j + 1:j + 1 + n]])
-            out.append((step, head, data))
-            k = j + 1 + n
-        else:
-            k += 1
-    return out
+    """(step, array of the columns) per frame of a LAMMPS dump"""
+    return [(step, np.column_stack(list(cols.values()))) for step, cols in read_dump(path)]
 
 
 def midpoints(bonds, atoms):
@@ -65,8 +49,8 @@ def main(folder):
     p = os.path.join(folder, "pic_weibull5.bonds")
     if os.path.exists(p) and os.path.exists(p + ".atoms"):
         bf, af = frames(p), frames(p + ".atoms")
-        b0, a0 = bf[0][2], af[0][2]
-        bl = bf[-1][2]
+        b0, a0 = bf[0][1], af[0][1]
+        bl = bf[-1][1]
         pa, pb = midpoints(b0, a0)
         f = b0[:, 2] / np.median(b0[:, 2]) * 1.0
         fig, ax = plt.subplots(figsize=(7, 7))
@@ -88,7 +72,7 @@ def main(folder):
     # the correlation of ln f against separation
     p = os.path.join(folder, "corr_gauss.bonds")
     if os.path.exists(p) and os.path.exists(p + ".atoms"):
-        b0, a0 = frames(p)[0][2], frames(p + ".atoms")[0][2]
+        b0, a0 = frames(p)[0][1], frames(p + ".atoms")[0][1]
         pa, pb = midpoints(b0, a0)
         mid = 0.5 * (pa + pb)
         z = np.log(b0[:, 2])

@@ -43,6 +43,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import ave_time  # noqa: E402
+from lammps_dump import read_dump  # noqa: E402
 
 PAPER_PEAK = 0.36e6    # N/m, the paper's peak horizontal force on the structure, Ridge 1
 
@@ -50,28 +51,6 @@ PAPER_PEAK = 0.36e6    # N/m, the paper's peak horizontal force on the structure
 def read_forces(prefix):
     _, d = ave_time.read(prefix + ".forces")
     return d[:, 0], d[:, 1], d[:, 2]
-
-
-def read_dump(path):
-    """Frames of a LAMMPS text dump: list of (step, {column: array})."""
-    frames = []
-    with open(path) as fh:
-        lines = fh.read().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step = int(lines[i + 1])
-            n = int(lines[i + 3])
-            j = i + 4
-            while not lines[j].startswith("ITEM: ATOMS"):
-                j += 1
-            cols = lines[j].split()[2:]
-            d = np.array([[float(w) for w in ln.split()] for ln in lines[j + 1:j + 1 + n]]).reshape(n, len(cols))
-            frames.append((step, {c: d[:, k] for k, c in enumerate(cols)}))
-            i = j + 1 + n
-        else:
-            i += 1
-    return frames
 
 
 def read_geom(prefix):
