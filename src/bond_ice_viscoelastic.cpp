@@ -89,6 +89,7 @@ BondIceViscoelastic::BondIceViscoelastic(LAMMPS *lmp) :
     nexp(nullptr), ft(nullptr), tol(IceLattice::MaxwellGlen::TOL_DEFAULT)
 {
   check_stretch = true;    // of the spring alone: creep does not trip it
+  stretch_has_creep = true;
   writedata = 1;
 }
 

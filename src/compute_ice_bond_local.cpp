@@ -58,7 +58,7 @@ ComputeIceBondLocal::~ComputeIceBondLocal()
 void ComputeIceBondLocal::init()
 {
   if (!dynamic_cast<IceBondBase *>(force->bond))
-    error->all(FLERR, "Compute ice/bond/local requires an IceLattice bond style (ice/brittle, ice/viscoelastic)");
+    error->all(FLERR, "Compute ice/bond/local requires an IceLattice bond style (ice/brittle, ice/softening, ice/viscoelastic)");
 }
 
 void ComputeIceBondLocal::compute_local()

@@ -47,7 +47,7 @@ void ComputeIceEnergy::init()
 {
   auto bond = dynamic_cast<IceBondBase *>(force->bond);
   if (!bond)
-    error->all(FLERR, "Compute ice/energy requires an IceLattice bond style (ice/brittle, ice/viscoelastic)");
+    error->all(FLERR, "Compute ice/energy requires an IceLattice bond style (ice/brittle, ice/softening, ice/viscoelastic)");
   bond->tally_energy = 1;
 }
 

@@ -38,9 +38,11 @@ class FixIceBondState : public Fix {
   // value indices: rest length, status, then ice/viscoelastic's values (DELTA_V: the
   // viscous elongation at the end of the last step computed, DELTA_V_OLD: at its
   // start, RATE_W: the dashpot's rate^(1/n) in it, RATE_W_OLD: the one its solve
-  // started from, so that a repeated solve of a step is bit-identical)
+  // started from, so that a repeated solve of a step is bit-identical), or
+  // ice/softening's one value (U_MAX: the largest stretch the spring has reached)
   enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3, RATE_W = 4, RATE_W_OLD = 5 };
-  static constexpr int NVALUES_BRITTLE = 2, NVALUES_VISCOELASTIC = 6;
+  enum { U_MAX = 2 };
+  static constexpr int NVALUES_BRITTLE = 2, NVALUES_SOFTENING = 3, NVALUES_VISCOELASTIC = 6;
   // per-atom accumulators: energy dissipated by dashpots (and by broken elements
   // letting go) and released by breaking; bonds of the atom removed at the hand-over
   // to contacts (count) and their crack length (2-D) or area (3-D), half of each

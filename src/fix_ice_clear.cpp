@@ -103,7 +103,7 @@ void FixIceClear::init()
     error->all(FLERR, "Fix ice/clear: fix {} is a {}, not an ice/indenter", indenter_id,
                modify->fix[ifix]->style);
   if (!dynamic_cast<IceBondBase *>(force->bond))
-    error->all(FLERR, "Fix ice/clear requires an IceLattice bond style (ice/brittle, ice/viscoelastic)");
+    error->all(FLERR, "Fix ice/clear requires an IceLattice bond style (ice/brittle, ice/softening, ice/viscoelastic)");
   store = IceBondBase::find_store(modify);
   if (!store) error->all(FLERR, "Fix ice/clear: the per-bond state {} does not exist", FixIceBondState::ID);
   // the contact history moves its pairs at the reneighbouring from the neighbour list

@@ -117,9 +117,9 @@ void FixIceField::init()
 {
   auto bond = dynamic_cast<IceBondBase *>(force->bond);
   if (!bond)
-    error->all(FLERR, "Fix ice/field requires an IceLattice bond style (ice/brittle, ice/viscoelastic)");
-  if (which == Store::FACTOR_K && strcmp(force->bond_style, "ice/brittle") != 0)
-    error->all(FLERR, "Fix ice/field: property k needs bond_style ice/brittle (the visco-elastic "
+    error->all(FLERR, "Fix ice/field requires an IceLattice bond style (ice/brittle, ice/softening, ice/viscoelastic)");
+  if (which == Store::FACTOR_K && strcmp(force->bond_style, "ice/viscoelastic") == 0)
+    error->all(FLERR, "Fix ice/field: property k needs bond_style ice/brittle or ice/softening (the visco-elastic "
                       "element's implicit step is set up per bond type)");
   for (int k = 0; k < modify->nfix; k++) {
     auto other = dynamic_cast<FixIceField *>(modify->fix[k]);

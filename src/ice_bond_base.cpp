@@ -193,15 +193,15 @@ void IceBondBase::init_style()
   if (!restarted && !initialized && store->values_per_bond() > nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
-               "created with {} by an earlier bond style of this input: switching from "
-               "ice/viscoelastic to ice/brittle between runs is not supported (it would drop the "
-               "creep history; write a restart file and read it in a new input)",
+               "created with {} by an earlier bond style of this input: switching to a bond style "
+               "that keeps fewer values per bond between runs is not supported (it would drop the "
+               "history of creep or damage; write a restart file and read it in a new input)",
                style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond());
   if (store->values_per_bond() < nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
-               "created with {} by an earlier bond style of this input: switching from "
-               "ice/brittle to ice/viscoelastic between runs is not supported (write a "
+               "created with {} by an earlier bond style of this input: switching to a bond style "
+               "that keeps more values per bond between runs is not supported (write a "
                "restart file and read it in a new input)",
                style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond());
   initialized = true;
@@ -259,7 +259,7 @@ void IceBondBase::check_bonds()
   double **v = atom->v;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type;
-  const double *extra = (nextra > 0) ? store->values_list() : nullptr;
+  const double *extra = (nextra > 0 && stretch_has_creep) ? store->values_list() : nullptr;
   for (int n = 0; n < nbondlist; n++) {
     if (status[n] != FixIceBondState::INTACT || bondlist[n][2] <= 0) continue;
     const int i1 = bondlist[n][0], i2 = bondlist[n][1];

@@ -59,6 +59,7 @@ class IceBondBase : public Bond {
   // an intact element stretched or compressed by more than 10 r0 means the run blew
   // up (set by ice/brittle; a visco-elastic element may creep that far)
   bool check_stretch;
+  bool stretch_has_creep = false;    // the style's first own value is a viscous elongation
   bool initialized = false;    // this style has taken its store at an init
   bool needs_ghost_velocity;   // set by the style's init_style() before calling ours
   bigint laststep;             // the step of the last force computation (-1: none yet)
