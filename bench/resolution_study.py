@@ -1,0 +1,181 @@
+#!/usr/bin/python3
+"""The brittle plane indentation (w = 6 m, h = 1 m, the 50 m x 52 m sheet) at lattice
+spacings l = 1, 0.5, 0.25 m, for the strength-only material (potentials/sea_ice.brittle,
+Ft = sigma_t l h) and the strength-and-fracture-energy material
+(potentials/sea_ice_gf.brittle, bond_style ice/softening), over several lattice seeds.
+
+Scene `paper` (default): the paper's scene to d = 0.2 m (no contacts, water or clearing):
+the peak mean indentor stress and the crack length per area at d = 0.2 m.
+Scene `sustained`: the deck's full scene (contacts, water drag, clearing) to d = DMAX:
+also the mean stress over d in [0.3 m, DMAX] (the sustained-loads measure).
+
+Prints, per material and l: mean peak +- standard error over the seeds, its change from
+the next coarser l, the crack length per area, the cost (nodes x steps; wall time median
+of this invocation) and the error against the finest l; writes a JSON of all runs and a
+figure of the peak against l.
+
+  /usr/bin/python3 bench/resolution_study.py                 # 8 seeds, about 35 min on 2 cores
+  /usr/bin/python3 bench/resolution_study.py --quick         # 2 seeds, l = 1 and 0.5 (about 1 min)
+  /usr/bin/python3 bench/resolution_study.py --scene sustained --levels 1 0.5 --materials gf --dmax 1.0
+"""
+import argparse
+import json
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DECK = os.path.join(ROOT, "examples", "indentation", "in.indentation")
+MATERIALS = {"old": os.path.join(ROOT, "potentials", "sea_ice.brittle"),
+             "gf": os.path.join(ROOT, "potentials", "sea_ice_gf.brittle")}
+LABEL = {"old": "sea_ice.brittle (Ft = sigma_t l h)", "gf": "sea_ice_gf.brittle (ice/softening, G_F)"}
+SEEDS = [4871, 11, 22, 33, 44, 55, 66, 77]
+LOOP = re.compile(r"^Loop time of\s+([0-9.eE+-]+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms", re.M)
+PEAK = re.compile(r"^ICELATTICE indentation: peak mean indentor stress = (\S+) Pa at displacement (\S+) m", re.M)
+WALL = re.compile(r"^Total wall time: (\d+):(\d+):(\d+)", re.M)
+
+
+def run_one(lmp, work, scene, mat, l, seed, dmax):
+    name = f"{scene}_{mat}_l{l:g}_s{seed}_d{dmax:g}"
+    res = os.path.join(work, name + ".json")
+    if os.path.exists(res):
+        return json.load(open(res))
+    dat = os.path.join(work, name + ".dat")
+    log = os.path.join(work, "log." + name)
+    cmd = [lmp, "-in", DECK, "-log", log, "-screen", "none", "-nocite", "-var", "material", MATERIALS[mat],
+           "-var", "l", "%g" % l, "-var", "seed", str(seed), "-var", "dmax", "%g" % dmax, "-var", "out", dat,
+           "-var", "outevery", str(max(1, int(round(10 * l))))]
+    if scene == "paper":
+        cmd += ["-var", "contacts", "no", "-var", "water", "no", "-var", "clear", "no", "-var", "budget", "no"]
+    else:
+        cmd += ["-var", "budget", "no"]
+    text = open(log).read() if os.path.exists(log) else ""
+    if os.path.exists(dat) and PEAK.search(text) and WALL.search(text):
+        # a finished run of an earlier invocation: its wall time from its log
+        h, mi, se = map(int, WALL.search(text).groups())
+        wall = 3600 * h + 60 * mi + se
+    else:
+        t0 = time.perf_counter()
+        p = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        wall = time.perf_counter() - t0
+        text = open(log).read() if os.path.exists(log) else p.stdout
+        if p.returncode != 0:
+            raise RuntimeError(f"run {name} failed:\n" + "\n".join(text.splitlines()[-15:]))
+    loop = LOOP.search(text)
+    rows = [list(map(float, ln.split())) for ln in open(dat) if ln.strip() and not ln.startswith("#")]
+    d = [r[2] for r in rows]
+    s = [r[3] for r in rows]
+    c = [r[4] for r in rows]
+    dfix = min(0.2, dmax)
+    i = min(range(len(d)), key=lambda j: abs(d[j] - dfix))
+    sus = [sv for dv, sv in zip(d, s) if dv >= 0.3]
+    out = dict(name=name, scene=scene, mat=mat, l=l, seed=seed, dmax=dmax, wall=wall,
+               nodes=int(loop.group(4)), steps=int(loop.group(3)), peak=float(PEAK.search(text).group(1)),
+               dpeak=float(PEAK.search(text).group(2)), crack=c[i], dcrack=d[i],
+               sustained=(statistics.mean(sus) if sus else None))
+    json.dump(out, open(res, "w"))
+    os.remove(dat)
+    return out
+
+
+def mse(xs):
+    m = statistics.mean(xs)
+    return m, (statistics.stdev(xs) / math.sqrt(len(xs)) if len(xs) > 1 else float("nan"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp_ice"))
+    ap.add_argument("--scene", choices=("paper", "sustained"), default="paper")
+    ap.add_argument("--levels", type=float, nargs="+", default=[1.0, 0.5, 0.25])
+    ap.add_argument("--materials", nargs="+", default=["old", "gf"], choices=list(MATERIALS))
+    ap.add_argument("--seeds", type=int, default=8)
+    ap.add_argument("--dmax", type=float, default=None, help="displacement to run to (m); default 0.2 (paper), 1.0 (sustained)")
+    ap.add_argument("--np", type=int, default=2, help="runs at a time")
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--work", default=os.path.join(ROOT, "bench", "work-resolution"))
+    ap.add_argument("--figure", default=os.path.join(ROOT, "doc", "figures", "resolution-peak.png"))
+    a = ap.parse_args()
+    if a.quick:
+        a.levels, a.seeds = [1.0, 0.5], 2
+        a.work += "-quick"
+        a.figure = os.path.join(a.work, "resolution-peak.png")
+    dmax = a.dmax if a.dmax else (0.2 if a.scene == "paper" else 1.0)
+    os.makedirs(a.work, exist_ok=True)
+    seeds = SEEDS[:a.seeds] if a.seeds <= len(SEEDS) else SEEDS + list(range(1001, 1001 + a.seeds - len(SEEDS)))
+    # the most expensive runs first, so that the pool ends evenly
+    jobs = sorted(((m, l, s) for m in a.materials for l in a.levels for s in seeds), key=lambda j: j[1])
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(max_workers=a.np) as pool:
+        futs = [pool.submit(run_one, a.lmp, a.work, a.scene, m, l, s, dmax) for m, l, s in jobs]
+        runs = []
+        for f in futs:
+            r = f.result()
+            runs.append(r)
+            print(f"  {r['name']}: peak {r['peak']/1e6:.3f} MPa, crack/area {r['crack']:.4f} 1/m, "
+                  f"{r['nodes']} nodes x {r['steps']} steps, {r['wall']:.1f} s", flush=True)
+    print(f"# {len(runs)} runs, {time.perf_counter()-t0:.0f} s in this invocation, {a.np} at a time; scene {a.scene}, d to {dmax} m; seeds {' '.join(map(str, seeds))}")
+    print()
+    cols = "| material | l (m) | w/l | mean peak (MPa) +- s.e. | change from coarser l | error vs finest | crack/area at d = %g m (1/m) +- s.e. |" % min(0.2, dmax)
+    if a.scene == "sustained":
+        cols += " mean stress d >= 0.3 m (MPa) +- s.e. | its error vs finest |"
+    cols += " nodes x steps | wall per run (s, median) |"
+    print(cols)
+    print("|" + " --- |" * (cols.count("|") - 1))
+    summary = {}
+    for m in a.materials:
+        finest = min(a.levels)
+        byl = {l: [r for r in runs if r["mat"] == m and r["l"] == l] for l in a.levels}
+        fin_peak = mse([r["peak"] for r in byl[finest]])[0]
+        fin_sus = mse([r["sustained"] for r in byl[finest]])[0] if a.scene == "sustained" else None
+        prev = None
+        for l in sorted(a.levels, reverse=True):
+            rs = byl[l]
+            pk, pke = mse([r["peak"] for r in rs])
+            cr, cre = mse([r["crack"] for r in rs])
+            change = "-" if prev is None else "%+.1f %%" % (100 * (pk / prev - 1))
+            err = "%+.1f %%" % (100 * (pk / fin_peak - 1))
+            line = f"| {m} | {l:g} | {6/l:g} | {pk/1e6:.3f} +- {pke/1e6:.3f} | {change} | {err} | {cr:.4f} +- {cre:.4f} |"
+            if a.scene == "sustained":
+                su, sue = mse([r["sustained"] for r in rs])
+                line += f" {su/1e6:.4f} +- {sue/1e6:.4f} | {(su - fin_sus)/1e6:+.4f} MPa |"
+            ns = statistics.median([r["nodes"] * r["steps"] for r in rs])
+            wl = statistics.median([r["wall"] for r in rs])
+            line += f" {ns:.3g} | {wl:.1f} |"
+            print(line)
+            summary[(m, l)] = (pk, pke)
+            prev = pk
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for m, mk in zip(a.materials, "os"):
+            ls = sorted(a.levels)
+            ax.errorbar(ls, [summary[(m, l)][0] / 1e6 for l in ls], yerr=[summary[(m, l)][1] / 1e6 for l in ls],
+                        marker=mk, capsize=3, label=LABEL[m])
+            for l in ls:
+                ax.plot([l] * len([r for r in runs if r["mat"] == m and r["l"] == l]),
+                        [r["peak"] / 1e6 for r in runs if r["mat"] == m and r["l"] == l], ".", color="grey", ms=3)
+        ax.set_xscale("log")
+        ax.set_xticks(sorted(a.levels))
+        ax.set_xticklabels([f"{l:g}" for l in sorted(a.levels)])
+        ax.set_xlabel("lattice spacing l (m)")
+        ax.set_ylabel("peak mean indentor stress (MPa)")
+        ax.set_title(f"w = 6 m, h = 1 m; mean +- s.e. of {len(seeds)} lattices (grey: each)")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        os.makedirs(os.path.dirname(a.figure), exist_ok=True)
+        fig.savefig(a.figure, dpi=120)
+        print(f"\nfigure: {os.path.relpath(a.figure, ROOT)}")
+    except ImportError:
+        pass
+
+
+if __name__ == "__main__":
+    main()
