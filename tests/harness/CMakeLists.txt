@@ -52,7 +52,7 @@ target_link_libraries(test_ice_bond_style PRIVATE GTest::gmock GTest::gtest ${IC
 add_dependencies(test_ice_bond_style icelatticeplugin)
 
 # one ctest per YAML file; -d: the input folder (in.fourmol, data.fourmol) of this LAMMPS
-foreach(t brittle brittle_dashpot viscoelastic)
+foreach(t brittle brittle_dashpot softening viscoelastic)
   add_test(NAME bond_harness_${t}
            COMMAND test_ice_bond_style ${CMAKE_CURRENT_SOURCE_DIR}/bond-ice_${t}.yaml -d ${_ft}/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
