@@ -31,9 +31,13 @@ from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECK = os.path.join(ROOT, "examples", "indentation", "in.indentation")
-MATERIALS = {"old": os.path.join(ROOT, "potentials", "sea_ice.brittle"),
-             "gf": os.path.join(ROOT, "potentials", "sea_ice_gf.brittle")}
-LABEL = {"old": "sea_ice.brittle (Ft = sigma_t l h)", "gf": "sea_ice_gf.brittle (ice/softening, G_F)"}
+# material: (file, further -var options)
+MATERIALS = {"old": (os.path.join(ROOT, "potentials", "sea_ice.brittle"), {}),
+             "gf": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {}),
+             "gf02": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {"sigt": "0.2e6"})}
+LABEL = {"old": "sea_ice.brittle (Ft = sigma_t l h)",
+         "gf": "sea_ice_gf.brittle (l_ch = 0.39 m)",
+         "gf02": "sea_ice_gf.brittle, sigma_t 0.2 MPa (l_ch = 1.56 m)"}
 SEEDS = [4871, 11, 22, 33, 44, 55, 66, 77]
 LOOP = re.compile(r"^Loop time of\s+([0-9.eE+-]+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms", re.M)
 PEAK = re.compile(r"^ICELATTICE indentation: peak mean indentor stress = (\S+) Pa at displacement (\S+) m", re.M)
@@ -47,9 +51,11 @@ def run_one(lmp, work, scene, mat, l, seed, dmax):
         return json.load(open(res))
     dat = os.path.join(work, name + ".dat")
     log = os.path.join(work, "log." + name)
-    cmd = [lmp, "-in", DECK, "-log", log, "-screen", "none", "-nocite", "-var", "material", MATERIALS[mat],
+    cmd = [lmp, "-in", DECK, "-log", log, "-screen", "none", "-nocite", "-var", "material", MATERIALS[mat][0],
            "-var", "l", "%g" % l, "-var", "seed", str(seed), "-var", "dmax", "%g" % dmax, "-var", "out", dat,
            "-var", "outevery", str(max(1, int(round(10 * l))))]
+    for k, v in MATERIALS[mat][1].items():
+        cmd += ["-var", k, v]
     if scene == "paper":
         cmd += ["-var", "contacts", "no", "-var", "water", "no", "-var", "clear", "no", "-var", "budget", "no"]
     else:
@@ -154,8 +160,9 @@ def main():
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
         fig, ax = plt.subplots(figsize=(5.5, 4))
-        for m, mk in zip(a.materials, "os"):
+        for m, mk in zip(a.materials, "os^"):
             ls = sorted(a.levels)
             ax.errorbar(ls, [summary[(m, l)][0] / 1e6 for l in ls], yerr=[summary[(m, l)][1] / 1e6 for l in ls],
                         marker=mk, capsize=3, label=LABEL[m])
@@ -163,6 +170,7 @@ def main():
                 ax.plot([l] * len([r for r in runs if r["mat"] == m and r["l"] == l]),
                         [r["peak"] / 1e6 for r in runs if r["mat"] == m and r["l"] == l], ".", color="grey", ms=3)
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_xticks(sorted(a.levels))
         ax.set_xticklabels([f"{l:g}" for l in sorted(a.levels)])
         ax.set_xlabel("lattice spacing l (m)")

@@ -6,7 +6,7 @@
 # table of examples/fracture/README.md.
 #
 #   sh run.sh                       # about 6 min on 2 cores
-#   FINE=yes sh run.sh              # adds l = 0.05 m, a = 2 m (about 12 more minutes)
+#   FINE=yes sh run.sh              # adds l = 0.05 m, a = 2 and 4 m (about 12 more minutes)
 #   MATERIAL=../../potentials/freshwater_ice_gf.brittle sh run.sh
 set -eu
 cd "$(dirname "$0")"
@@ -16,7 +16,7 @@ MATERIAL=${MATERIAL:-../../potentials/sea_ice_gf.brittle}
 mkdir -p work
 # name | variables
 {
-  [ "${FINE:-no}" = yes ] && echo "plate_l0.05_a2 -var l 0.05 -var a 2 -var W 16 -var H 16 -var emax 1.6e-4"
+  [ "${FINE:-no}" = yes ] && echo "plate_l0.05_a2 -var l 0.05 -var a 2 -var W 16 -var H 16 -var emax 1.6e-4" && echo "plate_l0.05_a4 -var l 0.05 -var a 4 -var W 16 -var H 16 -var emax 1.1e-4"
   echo "plate_l0.1_a2 -var l 0.1 -var a 2 -var W 16 -var H 16 -var emax 2.0e-4"
   echo "plate_l0.1_a4 -var l 0.1 -var a 4 -var W 16 -var H 16 -var emax 1.5e-4"
   echo "plate_l0.2_a2 -var l 0.2 -var a 2 -var W 16 -var H 16 -var emax 2.5e-4"
