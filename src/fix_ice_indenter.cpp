@@ -38,28 +38,62 @@ FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
     nmax_history(0)
 {
   const IceLattice::ArgParser args(lmp, "Fix ice/indenter");
-  const char *usage = "fix ID group ice/indenter segment x1 y1 x2 y2 kn K [damp C] [mu MU] "
-                      "[kt KT] [radius R] [move vx vy vz] [limit_damping]";
-  if (narg < 10 || strcmp(arg[3], "segment") != 0 || strcmp(arg[8], "kn") != 0)
+  const char *usage = "fix ID group ice/indenter segment x1 y1 x2 y2 | plane x y z nx ny nz | "
+                      "cone x y z1 r1 z2 r2, then kn K [damp C] [mu MU] [kt KT] [radius R] "
+                      "[move vx vy vz] [limit_damping]";
+  const std::string kind = (narg > 3) ? arg[3] : "";
+  // the shape's numbers, then kn K
+  const int nshape = (kind == "segment") ? 4 : (kind == "plane" || kind == "cone") ? 6 : -1;
+  if (nshape < 0 || narg < 4 + nshape + 2 || strcmp(arg[4 + nshape], "kn") != 0)
     error->all(FLERR, "Illegal fix ice/indenter command: expected '{}'", usage);
-  a0[0] = args.number("x1", arg[4]);
-  a0[1] = args.number("y1", arg[5]);
-  b0[0] = args.number("x2", arg[6]);
-  b0[1] = args.number("y2", arg[7]);
-  law.kn = args.number("kn", arg[9], args.POSITIVE);
-  double kt = -1.0;
-  {
+  for (double *q : {a0, b0, p0, pn}) q[0] = q[1] = 0.0;
+  p0[2] = pn[2] = 0.0;
+  z1 = r1 = z2 = r2 = 0.0;
+  if (kind == "segment") {
+    shape = SEGMENT;
+    a0[0] = args.number("x1", arg[4]);
+    a0[1] = args.number("y1", arg[5]);
+    b0[0] = args.number("x2", arg[6]);
+    b0[1] = args.number("y2", arg[7]);
     const double ex = b0[0] - a0[0], ey = b0[1] - a0[1];
     if (!std::isfinite(ex * ex + ey * ey))
       error->all(FLERR, "Fix ice/indenter: the segment ({},{})-({},{}) is too long: its squared length "
                         "overflows a double (give a length below about 1e150)",
                  arg[4], arg[5], arg[6], arg[7]);
+    if (std::hypot(ex, ey) <= 0.0)
+      error->all(FLERR, "Fix ice/indenter: the segment ({},{})-({},{}) has zero length", arg[4],
+                 arg[5], arg[6], arg[7]);
+  } else if (kind == "plane") {
+    shape = PLANE;
+    for (int d = 0; d < 3; d++) {
+      p0[d] = args.number("plane point", arg[4 + d]);
+      pn[d] = args.number("plane normal", arg[7 + d]);
+    }
+    const double len = sqrt(pn[0] * pn[0] + pn[1] * pn[1] + pn[2] * pn[2]);
+    if (!(len > 0.0) || !std::isfinite(len))
+      error->all(FLERR, "Fix ice/indenter: the plane's normal ({} {} {}) must be a finite non-zero vector",
+                 arg[7], arg[8], arg[9]);
+    for (double &c : pn) c /= len;
+  } else {
+    shape = CONE;
+    p0[0] = args.number("cone axis x", arg[4]);
+    p0[1] = args.number("cone axis y", arg[5]);
+    z1 = args.number("z1", arg[6]);
+    r1 = args.number("r1", arg[7]);
+    z2 = args.number("z2", arg[8]);
+    r2 = args.number("r2", arg[9]);
+    if (r1 < 0.0 || r2 < 0.0)
+      error->all(FLERR, "Fix ice/indenter: the cone's radii must be >= 0 (r1 = {}, r2 = {})", arg[7], arg[9]);
+    if (r1 == 0.0 && r2 == 0.0)
+      error->all(FLERR, "Fix ice/indenter: the cone has r1 = r2 = 0: it is a line, not a structure");
+    if (!(z1 < z2))
+      error->all(FLERR, "Fix ice/indenter: the cone needs z1 < z2 (got z1 = {}, z2 = {})", arg[6], arg[8]);
   }
-  if (std::hypot(b0[0] - a0[0], b0[1] - a0[1]) <= 0.0)
-    error->all(FLERR, "Fix ice/indenter: the segment ({},{})-({},{}) has zero length", arg[4],
-               arg[5], arg[6], arg[7]);
+  const int ikn = 4 + nshape + 1;
+  law.kn = args.number("kn", arg[ikn], args.POSITIVE);
+  double kt = -1.0;
   vmove[0] = vmove[1] = vmove[2] = 0.0;
-  int iarg = 10;
+  int iarg = ikn + 1;
   while (iarg < narg) {
     const std::string key(arg[iarg]);
     const int need = (key == "move") ? 3 : (key == "limit_damping") ? 0 : 1;
@@ -138,8 +172,11 @@ void FixIceIndenter::init()
     error->all(FLERR, "Fix ice/indenter does not support run_style respa");
   if (group->count(igroup) == 0)
     error->warning(FLERR, "Fix ice/indenter {}: group {} has no atoms", id, group->names[igroup]);
-  if (domain->dimension != 2 && comm->me == 0)
+  if (shape == SEGMENT && domain->dimension != 2 && comm->me == 0)
     error->warning(FLERR, "Fix ice/indenter {}: a segment acts in the xy plane only (2-D)", id);
+  if (shape != SEGMENT && domain->dimension != 3)
+    error->all(FLERR, "Fix ice/indenter {}: the shape {} is 3-D: it needs dimension 3 (in 2-D use segment)", id,
+               shape == PLANE ? "plane" : "cone");
 }
 
 void FixIceIndenter::setup(int /*vflag*/)
@@ -162,19 +199,24 @@ void FixIceIndenter::post_force(int /*vflag*/)
   apply(IceLattice::ContactStep::ADVANCE);
 }
 
-void FixIceIndenter::current_segment(double *a, double *b)
+void FixIceIndenter::current_shift(double *d) const
 {
-  // the segment moves with vmove; shift follows the current step
+  // the structure moves with vmove; shift follows the current step
   const double t = (update->ntimestep - shiftstep) * dtlast;
-  for (int d = 0; d < 2; d++) {
-    a[d] = a0[d] + shift[d] + vmove[d] * t;
-    b[d] = b0[d] + shift[d] + vmove[d] * t;
-  }
+  for (int k = 0; k < 3; k++) d[k] = shift[k] + vmove[k] * t;
 }
 
-double FixIceIndenter::overlap(const double *xi, const double *a, const double *b, double *n) const
+double FixIceIndenter::overlap(const double *xi, const double *d, double *n) const
 {
-  const double ex = b[0] - a[0], ey = b[1] - a[1];
+  if (shape == SEGMENT) return overlap_segment(xi, d, n);
+  if (shape == PLANE) return overlap_plane(xi, d, n);
+  return overlap_cone(xi, d, n);
+}
+
+double FixIceIndenter::overlap_segment(const double *xi, const double *d, double *n) const
+{
+  const double a[2] = {a0[0] + d[0], a0[1] + d[1]};
+  const double ex = b0[0] - a0[0], ey = b0[1] - a0[1];
   // closest point of the segment
   double s = ((xi[0] - a[0]) * ex + (xi[1] - a[1]) * ey) / (ex * ex + ey * ey);
   s = (s < 0.0) ? 0.0 : ((s > 1.0) ? 1.0 : s);
@@ -182,25 +224,85 @@ double FixIceIndenter::overlap(const double *xi, const double *a, const double *
   const double dy = xi[1] - (a[1] + s * ey);
   const double d2 = dx * dx + dy * dy;
   if (d2 >= radius * radius) return 0.0;    // no contact (most nodes): no square root
-  const double d = sqrt(d2);
+  const double dist = sqrt(d2);
   n[2] = 0.0;    // the normal from the segment to the node
-  if (d > 0.0) {
-    n[0] = dx / d;
-    n[1] = dy / d;
+  if (dist > 0.0) {
+    n[0] = dx / dist;
+    n[1] = dy / dist;
   } else {    // on the segment: its left normal
     const double len = sqrt(ex * ex + ey * ey);
     n[0] = -ey / len;
     n[1] = ex / len;
   }
-  return radius - d;
+  return radius - dist;
 }
 
-/* the contact law on every node of the group that overlaps the segment */
+// the half-space behind the plane: signed distance of the node's centre along the
+// normal; a node that has passed the plane is pushed back along the normal
+double FixIceIndenter::overlap_plane(const double *xi, const double *d, double *n) const
+{
+  const double dist = (xi[0] - p0[0] - d[0]) * pn[0] + (xi[1] - p0[1] - d[1]) * pn[1] +
+      (xi[2] - p0[2] - d[2]) * pn[2];
+  if (dist >= radius) return 0.0;
+  for (int k = 0; k < 3; k++) n[k] = pn[k];
+  return radius - dist;
+}
+
+// the solid truncated cone: in the meridian half-plane (rho, z) of the node its section
+// is the trapezoid (0,z1)-(r1,z1)-(r2,z2)-(0,z2); the nearest point of its bottom, side
+// and top edges gives the distance (outside) or the depth (inside) and the normal
+double FixIceIndenter::overlap_cone(const double *xi, const double *d, double *n) const
+{
+  const double dx = xi[0] - p0[0] - d[0], dy = xi[1] - p0[1] - d[1];
+  const double z = xi[2] - d[2];
+  const double rho = sqrt(dx * dx + dy * dy);
+  // quick reject: beyond the bounding cylinder by R
+  if (rho >= MAX(r1, r2) + radius || z <= z1 - radius || z >= z2 + radius) return 0.0;
+  // the three edges, each from P to Q, with the outward normal of the solid
+  const double len = sqrt((r2 - r1) * (r2 - r1) + (z2 - z1) * (z2 - z1));
+  const double edges[3][6] = {
+      {0.0, z1, r1, z1, 0.0, -1.0},                                      // bottom
+      {r1, z1, r2, z2, (z2 - z1) / len, -(r2 - r1) / len},               // side
+      {r2, z2, 0.0, z2, 0.0, 1.0}};                                      // top
+  const bool inside_z = (z > z1 && z < z2);
+  const double rside = r1 + (r2 - r1) * (z - z1) / (z2 - z1);
+  const bool inside = inside_z && rho < rside;
+  double best = 1e300, nr = 0.0, nz = 0.0;
+  for (const auto &e : edges) {
+    const double ex = e[2] - e[0], ez = e[3] - e[1];
+    const double l2 = ex * ex + ez * ez;
+    if (l2 <= 0.0) continue;    // a radius 0: no cap there
+    double t = ((rho - e[0]) * ex + (z - e[1]) * ez) / l2;
+    t = (t < 0.0) ? 0.0 : ((t > 1.0) ? 1.0 : t);
+    const double qr = e[0] + t * ex, qz = e[1] + t * ez;
+    const double dist = sqrt((rho - qr) * (rho - qr) + (z - qz) * (z - qz));
+    if (dist < best) {
+      best = dist;
+      if (!inside && dist > 0.0) {
+        nr = (rho - qr) / dist;
+        nz = (z - qz) / dist;
+      } else {
+        nr = e[4];
+        nz = e[5];
+      }
+    }
+  }
+  const double delta = inside ? radius + best : radius - best;
+  if (delta <= 0.0) return 0.0;
+  // back to 3-D: rho's direction, or x on the axis
+  const double ux = (rho > 0.0) ? dx / rho : 1.0, uy = (rho > 0.0) ? dy / rho : 0.0;
+  n[0] = nr * ux;
+  n[1] = nr * uy;
+  n[2] = nz;
+  return delta;
+}
+
+/* the contact law on every node of the group that overlaps the structure */
 
 void FixIceIndenter::apply(IceLattice::ContactStep step)
 {
-  double a[2], b[2];
-  current_segment(a, b);
+  double moved[3];
+  current_shift(moved);
 
   double **x = atom->x;
   double **v = atom->v;
@@ -216,7 +318,7 @@ void FixIceIndenter::apply(IceLattice::ContactStep step)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     double n[3];
-    const double delta = overlap(x[i], a, b, n);
+    const double delta = overlap(x[i], moved, n);
     double *h = history ? history[i] : nullptr;
     const double vr[3] = {v[i][0] - vmove[0], v[i][1] - vmove[1], v[i][2] - vmove[2]};
     if (delta <= 0.0) {
@@ -247,10 +349,10 @@ void FixIceIndenter::apply(IceLattice::ContactStep step)
 
 bool FixIceIndenter::touches(int i, double &spring_energy)
 {
-  double a[2], b[2], n[3];
-  current_segment(a, b);
+  double moved[3], n[3];
+  current_shift(moved);
   spring_energy = 0.0;
-  const double delta = overlap(atom->x[i], a, b, n);
+  const double delta = overlap(atom->x[i], moved, n);
   if (delta <= 0.0) return false;
   // the law on a copy of the history: nothing moves on
   double h[HISTORY_WIDTH] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};

@@ -48,7 +48,13 @@ class FixIceIndenter : public Fix {
   bool touches(int i, double &spring_energy);
 
  private:
-  double a0[2], b0[2];     // segment end points at the start
+  // the structure's shape and its geometry at the start (before any move):
+  //   SEGMENT: end points a0-b0 (xy); PLANE: point p0 on it, unit normal pn (towards the
+  //   ice); CONE: axis through (p0[0], p0[1]), radius r1 at z1, r2 at z2 (z1 < z2)
+  enum Shape { SEGMENT, PLANE, CONE } shape;
+  double a0[2], b0[2];
+  double p0[3], pn[3];
+  double z1, r1, z2, r2;
   IceLattice::ContactCoeff law;    // the contact law's constants
   double radius;                   // of the nodes' disks
   double vmove[3];         // segment velocity
@@ -64,10 +70,13 @@ class FixIceIndenter : public Fix {
   double **history;
   int nmax_history;
 
-  void current_segment(double *a, double *b);
-  // overlap R - d of the node at xi with the segment a-b (0 when it does not touch),
-  // and then the unit normal n
-  double overlap(const double *xi, const double *a, const double *b, double *n) const;
+  void current_shift(double *d) const;    // how far the structure has moved
+  // overlap R - d of the node at xi with the structure moved by d (0 when it does not
+  // touch), and then the unit normal n from the structure to the node
+  double overlap(const double *xi, const double *d, double *n) const;
+  double overlap_segment(const double *xi, const double *d, double *n) const;
+  double overlap_plane(const double *xi, const double *d, double *n) const;
+  double overlap_cone(const double *xi, const double *d, double *n) const;
   void apply(IceLattice::ContactStep step);
 };
 
