@@ -89,7 +89,7 @@ template <bool DASHPOT, bool TALLY, bool FIELD> struct SofteningLaw {
         double released = 0.5 * c.ft * uf - before;
         if (um <= ut) {
           released = std::max(released, 0.5 * c.k * u * u);
-          if (c.ductility > 1.0) ++*skipped;
+          if (c.ductility > 1.0 + 1e-9) ++*skipped;
         }
         store->set(n, Store::STATUS, Store::BROKEN);
         if (tally_damage) store->accumulate(n, Store::E_BREAK, released);

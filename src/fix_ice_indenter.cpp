@@ -2,16 +2,18 @@
    IceLattice - lattice models of ice failure for LAMMPS
    SPDX-License-Identifier: GPL-2.0-or-later
 
-   A rigid straight segment (2-D, in the xy plane) that pushes the nodes of
-   the group away: a node is a disk of radius R; where it overlaps the
-   segment by delta = R - d (d: distance from the node to the segment), the
-   contact law of ice_contact.h acts along the normal n from the segment to
-   the node (spring kn, dashpot C, Coulomb friction mu through a tangential
-   spring kt; its history is kept per atom). `move vx vy vz` gives the
-   segment a constant velocity. Output: the force of the ice ON the
-   structure [1-3], the number of nodes in contact [4], the energy dissipated
-   by the contact's dashpot and friction since the fix was defined [5];
-   fix_modify energy yes adds the contact springs' energy to pe.
+   A rigid structure that pushes the nodes of the group away: a straight
+   segment (2-D, in the xy plane), a plane (3-D half-space) or a solid
+   truncated cone around a vertical axis (3-D). A node is a disk (sphere) of
+   radius R; where it overlaps the structure by delta = R - d (d: distance
+   from the node to the structure), the contact law of ice_contact.h acts
+   along the normal n from the structure to the node (spring kn, dashpot C,
+   Coulomb friction mu through a tangential spring kt; its history is kept
+   per atom). `move vx vy vz` gives the structure a constant velocity.
+   Output: the force of the ice ON the structure [1-3], the number of nodes
+   in contact [4], the energy dissipated by the contact's dashpot and
+   friction since the fix was defined [5]; fix_modify energy yes adds the
+   contact springs' energy to pe.
 ------------------------------------------------------------------------- */
 
 #include "fix_ice_indenter.h"
