@@ -54,6 +54,15 @@ void IceBondBase::make_store()
 
 IceBondBase::~IceBondBase() = default;
 
+// the bond style whose per-bond store has n values
+const char *IceBondBase::style_keeping(int n)
+{
+  if (n == FixIceBondState::NVALUES_BRITTLE) return "ice/brittle";
+  if (n == FixIceBondState::NVALUES_SOFTENING) return "ice/softening";
+  if (n == FixIceBondState::NVALUES_VISCOELASTIC) return "ice/viscoelastic";
+  return "another bond style";
+}
+
 /* bond_style ice/... [handover F] [keywords of the style] */
 
 void IceBondBase::settings(int narg, char **arg)
@@ -193,17 +202,18 @@ void IceBondBase::init_style()
   if (!restarted && !initialized && store->values_per_bond() > nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
-               "created with {} by an earlier bond style of this input: switching to a bond style "
-               "that keeps fewer values per bond between runs is not supported (it would drop the "
-               "history of creep or damage; write a restart file and read it in a new input)",
-               style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond());
+               "created with {} by an earlier bond style of this input: switching from {} to {} "
+               "between runs is not supported (it would drop the history of creep or damage; "
+               "write a restart file and read it in a new input)",
+               style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond(),
+               style_keeping(store->values_per_bond()), style_name);
   if (store->values_per_bond() < nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
-               "created with {} by an earlier bond style of this input: switching to a bond style "
-               "that keeps more values per bond between runs is not supported (write a "
-               "restart file and read it in a new input)",
-               style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond());
+               "created with {} by an earlier bond style of this input: switching from {} to {} "
+               "between runs is not supported (write a restart file and read it in a new input)",
+               style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond(),
+               style_keeping(store->values_per_bond()), style_name);
   initialized = true;
 
   // with contacts between fragments, broken bonds whose atoms separate are handed over

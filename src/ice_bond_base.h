@@ -86,6 +86,7 @@ class IceBondBase : public Bond {
   double *bond_values(int i, int j) const;    // the stored values of bond i-j, or nullptr
   virtual double stiffness(int type) const = 0;    // spring constant of a bond type
   void make_store();
+  static const char *style_keeping(int nvalues);    // the style whose store has nvalues
   void check_bonds();    // at each neighbour-list build
   void report_time_step();
   IceLattice::ArgParser coeff_parser() const;

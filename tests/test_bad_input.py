@@ -49,7 +49,7 @@ cases += [
     ("indenter: negative stiffness", IND + "fix w all ice/indenter segment 0 0 1 0 kn -1e9 radius 0.5\n", ["ice/indenter", "kn must be > 0"]),
     ("indenter: no radius", IND + "fix w all ice/indenter segment 0 0 1 0 kn 1e9\n", ["ice/indenter", "radius"]),
     ("indenter: kn not a number", IND + "fix w all ice/indenter segment 0 0 1 0 kn stiff radius 0.5\n", ["ice/indenter", "kn must be a number"]),
-    ("indenter: missing kn", IND + "fix w all ice/indenter segment 0 0 1 0 radius 0.5\n", ["ice/indenter", "segment x1 y1 x2 y2 kn K"]),
+    ("indenter: missing kn", IND + "fix w all ice/indenter segment 0 0 1 0 radius 0.5\n", ["ice/indenter", "segment x1 y1 x2 y2", "kn K"]),
     ("indenter: unknown keyword", IND + "fix w all ice/indenter segment 0 0 1 0 kn 1e9 radius 0.5 sticky 1\n", ["ice/indenter", "unknown keyword 'sticky'"]),
     ("drive: atoms also integrated by fix nve", IND + "fix n all nve\nfix d all ice/drive 0.0 -0.1 NULL\nrun 1\n", ["ice/drive", "also integrated by fix n"]),
     ("drive: all components free", IND + "fix d all ice/drive NULL NULL NULL\n", ["ice/drive", "NULL"]),
