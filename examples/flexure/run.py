@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""The floating strip against Hetenyi's semi-infinite beam on an elastic foundation,
+for 2, 4 and 6 node layers through the thickness (in.flexure):
+
+  D    from three-point bending of the same strip without water (span 80 m):
+       D = P L^3 / (48 |w_mid|) per metre of width;
+  k_f  from the heave of the floating strip under a uniform load q = 1 kPa: k_f = q / |w|;
+  then the edge line load P = 15 kN/m: w(0) against 2 P beta / k_f with
+  beta = (k_f / (4 D))^(1/4), the profile against w(0) e^(-beta x) cos(beta x), and the
+  largest bending moment 0.3224 P / beta at beta x = pi/4.
+
+  /usr/bin/python3 run.py            # about 2.5 min on 2 cores; writes work/, flexure.txt, the figure
+  /usr/bin/python3 run.py --quick    # 4 layers only (the default-suite test uses it)
+"""
+import math
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+LMP = os.environ.get("ICE_LMP", os.path.join(ROOT, "build", "lmp_ice"))
+WORK = os.environ.get("FLEXURE_WORK", os.path.join(HERE, "work"))
+P, Q, RHOW, G = 15.0e3, 1.0e3, 1000.0, 9.81
+
+
+def lmp(name, **v):
+    os.makedirs(WORK, exist_ok=True)
+    out = os.path.join(WORK, name + ".dat")
+    cmd = [LMP, "-in", os.path.join(HERE, "in.flexure"), "-log", os.path.join(WORK, "log." + name),
+           "-screen", "none", "-var", "out", out]
+    for k, val in v.items():
+        cmd += ["-var", k, str(val)]
+    subprocess.run(cmd, check=True, cwd=WORK)
+    a = np.loadtxt(out, skiprows=9)
+    return a[:, 1], a[:, 4]
+
+
+def study(nlay):
+    x, w = lmp(f"beam_n{nlay}", mode="beam", P=1.0e4, ncell=40, tset=20, nlay=nlay)
+    L = x.max() - x.min()
+    wmid = w[np.abs(x - 0.5 * (x.max() + x.min())) < 0.3].mean()
+    D = 1.0e4 * L ** 3 / (48.0 * abs(wmid))
+    xh, wh = lmp(f"heave_n{nlay}", mode="float", q=Q, nlay=nlay)
+    kf = Q / abs(wh.mean())
+    xe, we = lmp(f"edge_n{nlay}", mode="float", P=P, nlay=nlay)
+    beta = (kf / (4.0 * D)) ** 0.25
+    w0 = we[xe < 0.1].mean()
+    w0_het = -2.0 * P * beta / kf
+    # the profile: mean over each x plane, against w(0) e^(-beta x) cos(beta x)
+    xs = np.unique(np.round(xe, 6))
+    prof = np.array([we[np.abs(xe - xv) < 1e-3].mean() for xv in xs])
+    model = w0_het * np.exp(-beta * xs) * np.cos(beta * xs)
+    rms = math.sqrt(np.mean((prof - model) ** 2))
+    # the first zero crossing (beta x = pi/2) of the measured profile
+    i = int(np.argmax(prof > 0.0))
+    xz = xs[i - 1] + (xs[i] - xs[i - 1]) * (0.0 - prof[i - 1]) / (prof[i] - prof[i - 1])
+    return dict(nlay=nlay, D=D, kf=kf, beta=beta, w0=w0, w0_het=w0_het, rms=rms, xzero=xz,
+                xzero_het=math.pi / (2.0 * beta), xs=xs, prof=prof, model=model,
+                Mmax=0.3224 * P / beta, layered=5.0 if nlay == 4 else None)
+
+
+def main():
+    quick = "--quick" in sys.argv
+    layers = [4] if quick else [2, 4, 6]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        res = list(pool.map(study, layers))
+    lines = ["| node layers | thickness (layers x A/2) | D, 3-point bending (N m) | k_f = q/w (Pa/m) | k_f / (rho_w g) | 1/beta (m) | w(0) (m) | Hetenyi 2 P beta / k_f (m) | ratio | first zero (m) | pi/(2 beta) (m) | profile rms (m) |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in res:
+        lines.append(f"| {r['nlay']} | {r['nlay'] * 0.5:.1f} A | {r['D']:.4g} | {r['kf']:.5g} | {r['kf'] / (RHOW * G):.4f} | {1 / r['beta']:.2f} | "
+                     f"{r['w0']:.5f} | {r['w0_het']:.5f} | {r['w0'] / r['w0_het']:.4f} | {r['xzero']:.1f} | {r['xzero_het']:.1f} | {r['rms']:.2e} |")
+    text = "\n".join(lines)
+    print(text)
+    if not quick:
+        open(os.path.join(HERE, "flexure.txt"), "w").write(text + "\n")
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4))
+        for r in res:
+            ax.plot(r["xs"], r["prof"], label=f"lattice, {r['nlay']} layers")
+            ax.plot(r["xs"], r["model"], "k--", lw=0.8)
+        ax.plot([], [], "k--", lw=0.8, label="Hetenyi, D and k_f of the lattice")
+        ax.set_xlabel("distance from the loaded edge x (m)")
+        ax.set_ylabel("deflection w (m)")
+        ax.set_title("floating strip, edge line load 15 kN/m (A = 2 m, k = 4e9 N/m)")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        out = os.path.join(ROOT, "doc", "figures", "flexure-edge.png")
+        fig.savefig(out, dpi=110)
+        print("figure:", os.path.relpath(out, ROOT))
+    else:
+        for r in res:
+            print(f"RESULT nlay {r['nlay']} ratio {r['w0'] / r['w0_het']:.6f} D {r['D']:.6g} kf {r['kf']:.6g} xzero {r['xzero']:.4f} xzero_het {r['xzero_het']:.4f}")
+
+
+if __name__ == "__main__":
+    main()

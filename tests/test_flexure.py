@@ -1,0 +1,23 @@
+"""A floating 3-D ice strip (fcc nodes, 4 layers through the thickness, ice/brittle
+springs, fix ice/buoyancy) under an edge line load follows Hetenyi's semi-infinite beam
+on an elastic foundation with the lattice's own bending stiffness D (three-point bending
+of the same strip without water) and foundation modulus k_f (heave under a uniform load):
+the edge deflection within 10 % of 2 P beta / k_f, and the profile's first zero within
+5 % of pi / (2 beta). (examples/flexure/run.py --quick)
+"""
+import os
+import re
+import subprocess
+from icetest import LMP, ROOT, check, finish, workdir
+
+p = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "examples", "flexure", "run.py"), "--quick"],
+                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+                   env=dict(os.environ, ICE_LMP=LMP, FLEXURE_WORK=workdir("flexure")), timeout=900)
+print(p.stdout[-3000:])
+m = re.search(r"RESULT nlay 4 ratio (\S+) D (\S+) kf (\S+) xzero (\S+) xzero_het (\S+)", p.stdout)
+check(p.returncode == 0 and m is not None, "examples/flexure/run.py --quick ran")
+if m:
+    ratio, D, kf, xz, xzh = map(float, m.groups())
+    check(abs(ratio - 1.0) < 0.10, f"edge deflection = {ratio:.4f} x Hetenyi's 2 P beta / k_f (D = {D:.4g} N m, k_f = {kf:.5g} Pa/m)")
+    check(abs(xz / xzh - 1.0) < 0.05, f"first zero of the profile at {xz:.1f} m, pi/(2 beta) = {xzh:.1f} m")
+finish()
