@@ -32,7 +32,7 @@ def main():
     nb = 24 * a.n ** 3
     for rep in range(a.repeats):
         for s in styles:
-            p = subprocess.run([a.lmp, "-in", os.path.join(ROOT, "bench", "in.bondbench3d"), "-log", "none", "-screen", "-",
+            p = subprocess.run([a.lmp, "-in", os.path.join(ROOT, "bench", "in.bondbench3d"), "-log", "none",
                                 "-var", "style", s, "-var", "n", str(a.n), "-var", "steps", str(a.steps)],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, check=True)
             t[s].append(float(BOND.search(p.stdout).group(1)) / (nb * a.steps) * 1e9)
@@ -45,7 +45,7 @@ def main():
     # the scene: examples/flexure, mode float (gravity, buoyancy, viscous), 4 layers
     costs = {}
     for np_ in (1, 2):
-        cmd = [a.lmp, "-in", os.path.join(ROOT, "examples", "flexure", "in.flexure"), "-log", "none", "-screen", "-",
+        cmd = [a.lmp, "-in", os.path.join(ROOT, "examples", "flexure", "in.flexure"), "-log", "none",
                "-var", "mode", "float", "-var", "P", "15e3", "-var", "tset", "5", "-var", "out", "/dev/null"]
         if np_ == 2:
             cmd = ["mpirun", "--allow-run-as-root", "-np", "2"] + cmd
