@@ -43,6 +43,15 @@ inline double damage_energy(double u, double ut, double uf, double ft)
   return 0.5 * ft * ut + 0.5 * (ft + fu) * (u - ut) - 0.5 * fu * u;
 }
 
+// The spring's force at stretch u below the end of the branch (u < u_f) for the largest
+// stretch um reached so far: elastic, on the softening branch, or on the secant
+inline double spring_force(double u, double um, double ut, double uf, double k, double ft)
+{
+  if (u > ut && u >= um) return ft * (uf - u) / (uf - ut);                // softening
+  if (um > ut && u > 0.0) return ft * (uf - um) / ((uf - ut) * um) * u;    // secant
+  return k * u;    // elastic, or a damaged element in compression: the full spring
+}
+
 // The force law. DASHPOT: some bond type has b > 0; TALLY: a compute ice/energy wants
 // the dissipated energy of this step; FIELD: per-bond factors of Ft and k (fix ice/field;
 // the ductility u_f / u_t stays the type's, so W scales as Ft^2 / k).
@@ -79,39 +88,29 @@ template <bool DASHPOT, bool TALLY, bool FIELD> struct SofteningLaw {
     const double ut = c.ft / c.k;    // Ft = inf: never softens
     const double uf = ut * c.ductility;
     const double um = umax[n];
-    double fs;    // the spring's force
-    if (u > ut && u >= um) {
-      // on the loading curve beyond the strength
-      if (u >= uf) {
-        // broken: what the element had not yet dissipated is released now; an element
-        // that jumps from the elastic range over the whole branch releases its spring
-        const double before = damage_energy(std::max(um, ut), ut, uf, c.ft);
-        double released = 0.5 * c.ft * uf - before;
-        if (um <= ut) {
-          released = std::max(released, 0.5 * c.k * u * u);
-          if (c.ductility > 1.0 + 1e-9) ++*skipped;
-        }
-        store->set(n, Store::STATUS, Store::BROKEN);
-        if (tally_damage) store->accumulate(n, Store::E_BREAK, released);
-        energy = 0.0;
-        return 0.0;
+    if (u > ut && u >= um && u >= uf) {
+      // broken: what the element had not yet dissipated is released now; an element
+      // that jumps from the elastic range over the whole branch releases its spring
+      const double before = damage_energy(std::max(um, ut), ut, uf, c.ft);
+      double released = 0.5 * c.ft * uf - before;
+      if (um <= ut) {
+        released = std::max(released, 0.5 * c.k * u * u);
+        if (c.ductility > 1.0 + 1e-9) ++*skipped;
       }
-      fs = c.ft * (uf - u) / (uf - ut);
+      store->set(n, Store::STATUS, Store::BROKEN);
+      if (tally_damage) store->accumulate(n, Store::E_BREAK, released);
+      energy = 0.0;
+      return 0.0;
+    }
+    const double fs = spring_force(u, um, ut, uf, c.k, c.ft);
+    if (u > ut && u >= um) {
+      // further along the softening branch: the damage grows
       if (tally_damage)
         store->accumulate(n, Store::E_BREAK,
                           damage_energy(u, ut, uf, c.ft) - damage_energy(std::max(um, ut), ut, uf, c.ft));
       umax[n] = u;
-      energy = 0.5 * fs * u;
-    } else if (um > ut && u > 0.0) {
-      // damaged, inside the loading curve: the secant to the origin
-      const double ks = c.ft * (uf - um) / ((uf - ut) * um);
-      fs = ks * u;
-      energy = 0.5 * fs * u;
-    } else {
-      // elastic, or a damaged element in compression: the full spring
-      fs = c.k * u;
-      energy = 0.5 * fs * u;
     }
+    energy = 0.5 * fs * u;
     double f = fs;
     if (DASHPOT) {
       f += c.b * rdot;
@@ -151,8 +150,7 @@ void BondIceSoftening::compute(int eflag, int vflag)
   coeffs.resize(ntypes + 1);
   bool dashpot = false;
   for (int i = 1; i <= ntypes; i++) {
-    const double ductility = std::isfinite(ft[i]) ? 2.0 * wf[i] * k[i] / (ft[i] * ft[i]) : 1.0;
-    coeffs[i] = {k[i], b[i], ft[i], std::max(1.0, ductility)};
+    coeffs[i] = {k[i], b[i], ft[i], ductility(i)};
     if (b[i] != 0.0) dashpot = true;
   }
   const bigint before = skipped;
@@ -323,16 +321,9 @@ double BondIceSoftening::single(int type, double rsq, int i, int j, double &ffor
     energy = (u < 0.0) ? 0.5 * kb * u * u : 0.0;
   } else {
     const double ut = ftb / kb;
-    const double ductility = std::isfinite(ft[type]) ? std::max(1.0, 2.0 * wf[type] * k[type] / (ft[type] * ft[type])) : 1.0;
-    const double uf = ut * ductility;
+    const double uf = ut * ductility(type);
     const double um = s[Store::U_MAX];
-    double spring;
-    if (u > ut && u >= um)
-      spring = (u >= uf) ? 0.0 : ftb * (uf - u) / (uf - ut);
-    else if (um > ut && u > 0.0)
-      spring = ftb * (uf - um) / ((uf - ut) * um) * u;
-    else
-      spring = kb * u;
+    const double spring = (u > ut && u >= um && u >= uf) ? 0.0 : spring_force(u, um, ut, uf, kb, ftb);
     energy = 0.5 * spring * u;
     fs = spring + b[type] * rdot;
   }

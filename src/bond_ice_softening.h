@@ -14,6 +14,8 @@ BondStyle(ice/softening,BondIceSoftening);
 
 #include "ice_bond_base.h"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -47,6 +49,11 @@ class BondIceSoftening : public IceBondBase {
   bool warned_skip;
 
   void allocate();
+  // u_f / u_t = 2 W k / Ft^2 of a type (1 for Ft = inf)
+  double ductility(int type) const
+  {
+    return std::isfinite(ft[type]) ? std::max(1.0, 2.0 * wf[type] * k[type] / (ft[type] * ft[type])) : 1.0;
+  }
   template <bool DASHPOT, bool TALLY, bool FIELD> void compute_law();
 };
 

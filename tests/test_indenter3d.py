@@ -34,32 +34,30 @@ create_box 1 box
 """ + "".join(f"create_atoms 1 single {a[0]!r} {a[1]!r} {a[2]!r} units box\n" for a in atoms) + """
 mass 1 788.0
 """
-OUT = "".join(f"variable f{i}x equal fx[{i}]\nvariable f{i}y equal fy[{i}]\nvariable f{i}z equal fz[{i}]\n" for i in range(1, 6))
-OUT += "run 0\n" + "".join(f'print "F{i} = $(v_f{i}x:%.15g) $(v_f{i}y:%.15g) $(v_f{i}z:%.15g)"\n' for i in range(1, 6))
-ours = BASE + f"fix ind all ice/indenter plane {P[0]} {P[1]} {P[2]} {N[0]} {N[1]} {N[2]} kn {K} radius {R}\n" + OUT
-theirs = BASE + f"region rp plane {P[0]} {P[1]} {P[2]} {N[0]} {N[1]} {N[2]}\nfix w all wall/region rp harmonic {K/2} 1.0 {R}\n" + OUT
 
 
-def forces(out):
+def printout(natoms):
+    """run 0, then print the force on each of atoms 1..natoms"""
+    out = "".join(f"variable f{i}x equal fx[{i}]\nvariable f{i}y equal fy[{i}]\nvariable f{i}z equal fz[{i}]\n" for i in range(1, natoms + 1))
+    return out + "run 0\n" + "".join(f'print "F{i} = $(v_f{i}x:%.15g) $(v_f{i}y:%.15g) $(v_f{i}z:%.15g)"\n' for i in range(1, natoms + 1))
+
+
+def forces(out, natoms):
     fs = []
-    for i in range(1, 6):
+    for i in range(1, natoms + 1):
         line = [ln for ln in out.splitlines() if ln.startswith(f"F{i} = ")][0]
         fs.append(tuple(map(float, line.split()[2:5])))
     return fs
 
 
+ours = BASE + f"fix ind all ice/indenter plane {P[0]} {P[1]} {P[2]} {N[0]} {N[1]} {N[2]} kn {K} radius {R}\n" + printout(5)
 _, o1 = run(ours, wd, name="in.ours")
-fo = forces(o1)
+fo = forces(o1, 5)
 # atoms 1-3 overlap; atom 4 has passed the plane: LAMMPS's wall/region stops there
 # ("Particle outside surface of region"), so it is compared with the analytic force only
 theirs_ok = BASE.replace(f"create_atoms 1 single {atoms[3][0]!r} {atoms[3][1]!r} {atoms[3][2]!r} units box\n", "")
-OUT4 = "".join(f"variable f{i}x equal fx[{i}]\nvariable f{i}y equal fy[{i}]\nvariable f{i}z equal fz[{i}]\n" for i in range(1, 5))
-OUT4 += "run 0\n" + "".join(f'print "F{i} = $(v_f{i}x:%.15g) $(v_f{i}y:%.15g) $(v_f{i}z:%.15g)"\n' for i in range(1, 5))
-_, o2 = run(theirs_ok + f"region rp plane {P[0]} {P[1]} {P[2]} {N[0]} {N[1]} {N[2]}\nfix w all wall/region rp harmonic {K/2} 1.0 {R}\n" + OUT4, wd, name="in.theirs")
-ft = []
-for i in range(1, 5):
-    line = [ln for ln in o2.splitlines() if ln.startswith(f"F{i} = ")][0]
-    ft.append(tuple(map(float, line.split()[2:5])))
+_, o2 = run(theirs_ok + f"region rp plane {P[0]} {P[1]} {P[2]} {N[0]} {N[1]} {N[2]}\nfix w all wall/region rp harmonic {K/2} 1.0 {R}\n" + printout(4), wd, name="in.theirs")
+ft = forces(o2, 4)
 # our atoms 1, 2, 3, 5 are their atoms 1, 2, 3, 4
 worst = 0.0
 for a, b in zip([fo[0], fo[1], fo[2], fo[4]], ft):
