@@ -34,9 +34,11 @@ DECK = os.path.join(ROOT, "examples", "indentation", "in.indentation")
 # material: (file, further -var options)
 MATERIALS = {"old": (os.path.join(ROOT, "potentials", "sea_ice.brittle"), {}),
              "gf": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {}),
+             "gfs": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {"ice_rule": "strength"}),
              "gf02": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {"sigt": "0.2e6"})}
 LABEL = {"old": "sea_ice.brittle (Ft = sigma_t l h)",
          "gf": "sea_ice_gf.brittle (l_ch = 0.39 m)",
+         "gfs": "sea_ice_gf.brittle, ice_rule strength",
          "gf02": "sea_ice_gf.brittle, sigma_t 0.2 MPa (l_ch = 1.56 m)"}
 SEEDS = [4871, 11, 22, 33, 44, 55, 66, 77]
 LOOP = re.compile(r"^Loop time of\s+([0-9.eE+-]+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms", re.M)
@@ -103,6 +105,8 @@ def main():
     ap.add_argument("--seeds", type=int, default=8)
     ap.add_argument("--dmax", type=float, default=None, help="displacement to run to (m); default 0.2 (paper), 1.0 (sustained)")
     ap.add_argument("--np", type=int, default=2, help="runs at a time")
+    ap.add_argument("--extra", nargs="*", default=[], metavar="MAT:L:SEEDS",
+                    help="further runs of material MAT at spacing L with the first SEEDS seeds (e.g. gf:0.125:4)")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--work", default=os.path.join(ROOT, "bench", "work-resolution"))
     ap.add_argument("--figure", default=os.path.join(ROOT, "doc", "figures", "resolution-peak.png"))
@@ -115,7 +119,11 @@ def main():
     os.makedirs(a.work, exist_ok=True)
     seeds = SEEDS[:a.seeds] if a.seeds <= len(SEEDS) else SEEDS + list(range(1001, 1001 + a.seeds - len(SEEDS)))
     # the most expensive runs first, so that the pool ends evenly
-    jobs = sorted(((m, l, s) for m in a.materials for l in a.levels for s in seeds), key=lambda j: j[1])
+    jobs = [(m, l, s) for m in a.materials for l in a.levels for s in seeds]
+    for e in a.extra:
+        m, l, n = e.split(":")
+        jobs += [(m, float(l), s) for s in seeds[:int(n)] if (m, float(l), s) not in jobs]
+    jobs.sort(key=lambda j: j[1])
     t0 = time.perf_counter()
     with ThreadPoolExecutor(max_workers=a.np) as pool:
         futs = [pool.submit(run_one, a.lmp, a.work, a.scene, m, l, s, dmax) for m, l, s in jobs]
@@ -127,7 +135,7 @@ def main():
                   f"{r['nodes']} nodes x {r['steps']} steps, {r['wall']:.1f} s", flush=True)
     print(f"# {len(runs)} runs, {time.perf_counter()-t0:.0f} s in this invocation, {a.np} at a time; scene {a.scene}, d to {dmax} m; seeds {' '.join(map(str, seeds))}")
     print()
-    cols = "| material | l (m) | w/l | mean peak (MPa) +- s.e. | change from coarser l | error vs finest | crack/area at d = %g m (1/m) +- s.e. |" % min(0.2, dmax)
+    cols = "| material | l (m) | w/l | lattices | mean peak (MPa) +- s.e. | change from coarser l | paired change +- s.e. | error vs finest | crack/area at d = %g m (1/m) +- s.e. |" % min(0.2, dmax)
     if a.scene == "sustained":
         cols += " mean stress d >= 0.3 m (MPa) +- s.e. | its error vs finest |"
     cols += " nodes x steps | wall per run (s, median) |"
@@ -135,18 +143,26 @@ def main():
     print("|" + " --- |" * (cols.count("|") - 1))
     summary = {}
     for m in a.materials:
-        finest = min(a.levels)
-        byl = {l: [r for r in runs if r["mat"] == m and r["l"] == l] for l in a.levels}
+        levels = sorted({r["l"] for r in runs if r["mat"] == m})
+        finest = min(levels)
+        byl = {l: [r for r in runs if r["mat"] == m and r["l"] == l] for l in levels}
         fin_peak = mse([r["peak"] for r in byl[finest]])[0]
         fin_sus = mse([r["sustained"] for r in byl[finest]])[0] if a.scene == "sustained" else None
-        prev = None
-        for l in sorted(a.levels, reverse=True):
+        prev = prevl = None
+        for l in sorted(levels, reverse=True):
             rs = byl[l]
             pk, pke = mse([r["peak"] for r in rs])
             cr, cre = mse([r["crack"] for r in rs])
             change = "-" if prev is None else "%+.1f %%" % (100 * (pk / prev - 1))
+            paired = "-"
+            if prevl is not None:
+                coarse = {r["seed"]: r["peak"] for r in byl[prevl]}
+                ch = [r["peak"] / coarse[r["seed"]] - 1 for r in rs if r["seed"] in coarse]
+                if len(ch) > 1:
+                    c, ce = mse(ch)
+                    paired = "%+.1f +- %.1f %% (%d)" % (100 * c, 100 * ce, len(ch))
             err = "%+.1f %%" % (100 * (pk / fin_peak - 1))
-            line = f"| {m} | {l:g} | {6/l:g} | {pk/1e6:.3f} +- {pke/1e6:.3f} | {change} | {err} | {cr:.4f} +- {cre:.4f} |"
+            line = f"| {m} | {l:g} | {6/l:g} | {len(rs)} | {pk/1e6:.3f} +- {pke/1e6:.3f} | {change} | {paired} | {err} | {cr:.4f} +- {cre:.4f} |"
             if a.scene == "sustained":
                 su, sue = mse([r["sustained"] for r in rs])
                 line += f" {su/1e6:.4f} +- {sue/1e6:.4f} | {(su - fin_sus)/1e6:+.4f} MPa |"
@@ -155,15 +171,15 @@ def main():
             line += f" {ns:.3g} | {wl:.1f} |"
             print(line)
             summary[(m, l)] = (pk, pke)
-            prev = pk
+            prev, prevl = pk, l
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         import matplotlib.ticker
         fig, ax = plt.subplots(figsize=(5.5, 4))
-        for m, mk in zip(a.materials, "os^"):
-            ls = sorted(a.levels)
+        for m, mk in zip(a.materials, "osd^v"):
+            ls = sorted(l for (mm, l) in summary if mm == m)
             ax.errorbar(ls, [summary[(m, l)][0] / 1e6 for l in ls], yerr=[summary[(m, l)][1] / 1e6 for l in ls],
                         marker=mk, capsize=3, label=LABEL[m])
             for l in ls:
@@ -171,8 +187,9 @@ def main():
                         [r["peak"] / 1e6 for r in runs if r["mat"] == m and r["l"] == l], ".", color="grey", ms=3)
         ax.set_xscale("log")
         ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
-        ax.set_xticks(sorted(a.levels))
-        ax.set_xticklabels([f"{l:g}" for l in sorted(a.levels)])
+        allls = sorted({l for (_, l) in summary})
+        ax.set_xticks(allls)
+        ax.set_xticklabels([f"{l:g}" for l in allls])
         ax.set_xlabel("lattice spacing l (m)")
         ax.set_ylabel("peak mean indentor stress (MPa)")
         ax.set_title(f"w = 6 m, h = 1 m; mean +- s.e. of {len(seeds)} lattices (grey: each)")

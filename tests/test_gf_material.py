@@ -1,17 +1,23 @@
 """Material sets defined by strength and fracture energy (potentials/*_gf.brittle,
 bond_style ice/softening), reduced from examples/fracture:
 
-1. Toughness: a centre-cracked plate of sea_ice_gf (W = H = 8 m, crack 2a = 4 m,
-   l = 0.1 m: l_ch = E G_F / sigma_t^2 = 0.39 m = 3.9 l) fails within 10 % of
-   K_IC / (sqrt(pi a) sqrt(sec(pi a / W))).
-2. Strength: an un-notched strip (8 m x 12 m, l = 0.2 m) fails within 10 % of sigma_t.
-3. Two spacings: the same plate of a material with a longer l_ch (sigma_t = 0.2 MPa,
-   l_ch = 1.56 m) at l = 0.2 and 0.1 m fails at the same stress within 10 % with the
-   fracture-energy set; the strength-only set (potentials/sea_ice.brittle, Ft = sigma_t
-   l h) changes by more than 20 % between the two spacings (its toughness grows as
-   sqrt(l)).
-4. The material set at l = 1 m, where the element cannot soften (l > (pi/4) l_ch / c^2),
-   lowers Ft to sqrt(2 k W), and the deck's time step scales with l.
+1. Toughness where l_ch is resolved: a centre-cracked plate of sea_ice_gf (W = H = 8 m,
+   crack 2a = 4 m, l = 0.1 m: l_ch = E G_F / sigma_t^2 = 0.39 m = 3.9 l) fails within
+   10 % of K_IC / (sqrt(pi a) sqrt(sec(pi a / W))).
+2. Toughness on coarse lattices: the same plate in metres (W = H = 32 m, a = 8 m) at
+   l = 1 and 0.5 m (l_ch / l = 0.39 and 0.78) fails within 10 % of LEFM at both spacings
+   with the set's default rule (ice_rule toughness); with ice_rule strength it is more
+   than 30 % too strong at l = 1 m.
+3. Strength: an un-notched strip (32 l x 48 l) fails within 10 % of sigma_t at l = 0.1 m
+   (l <= l_ch / (alpha c)^2: the element has the strength c sigma_t l h), and at
+   l = 0.25 m with ice_rule strength; with the default rule its strength at l = 0.25 m is
+   below 0.85 sigma_t (the set trades strength for toughness on that lattice).
+4. Two spacings, the same plate (W = H = 8 m, a = 2 m) of a material with a longer l_ch
+   (sigma_t = 0.2 MPa, l_ch = 1.56 m) at l = 0.2 and 0.1 m: the fracture-energy set
+   fails at the same stress within 10 %; the strength-only set (potentials/sea_ice.brittle,
+   Ft = sigma_t l h) changes by more than 20 % (its toughness grows as sqrt(l)).
+5. The element the set derives at l = 1 and 0.5 m: Ft = K_IC h sqrt(l) / alpha and
+   u_f / u_t = pi alpha^2 / 4 (it softens), and the deck's time step scales with l.
 """
 import os
 import re
@@ -39,8 +45,23 @@ lch = re.search(r"l_ch = E G_F / sigma_t\^2 = (\S+) m = (\S+) l", out)
 print(f"notched plate, l = 0.1 m: failure {s:.6g} Pa, LEFM {lefm:.6g} Pa, l_ch {lch.group(1)} m = {lch.group(2)} l")
 check(abs(s / lefm - 1) < 0.10, f"centre-cracked plate (a = 2 m, W = 8 m, l = 0.1 m): failure stress {s/1e3:.1f} kPa within 10 % of LEFM {lefm/1e3:.1f} kPa (ratio {s/lefm:.3f})")
 
-s, _, _ = plate(l=0.2, a=0, W=8, H=12, emax=6.0e-4)
-check(abs(s / 0.4e6 - 1) < 0.10, f"un-notched strip (l = 0.2 m): failure stress {s/1e3:.1f} kPa within 10 % of sigma_t = 400 kPa (ratio {s/0.4e6:.3f})")
+res = {}
+for rule in ("toughness", "strength"):
+    for l in (1.0, 0.5):
+        s, lefm, _ = plate(l=l, a=8, W=32, H=32, emax=2.0e-4, ice_rule=rule)
+        res[(rule, l)] = s / lefm
+        print(f"plate W = H = 32 m, a = 8 m, l = {l:g} m, ice_rule {rule}: failure {s/1e3:.1f} kPa = {s/lefm:.3f} x LEFM")
+for l in (1.0, 0.5):
+    check(abs(res[("toughness", l)] - 1) < 0.10,
+          f"l = {l:g} m, default rule: the plate fails within 10 % of LEFM (ratio {res[('toughness', l)]:.3f})")
+check(res[("strength", 1.0)] > 1.3, f"l = 1 m, ice_rule strength: the plate is too strong ({res[('strength', 1.0)]:.3f} x LEFM > 1.3)")
+
+s, _, _ = plate(l=0.1, a=0, W=3.2, H=4.8, emax=6.0e-4)
+check(abs(s / 0.4e6 - 1) < 0.10, f"un-notched strip (l = 0.1 m): failure stress {s/1e3:.1f} kPa within 10 % of sigma_t = 400 kPa (ratio {s/0.4e6:.3f})")
+s, _, _ = plate(l=0.25, a=0, W=8, H=12, emax=6.0e-4, ice_rule="strength")
+check(abs(s / 0.4e6 - 1) < 0.10, f"strip (l = 0.25 m), ice_rule strength: {s/1e3:.1f} kPa within 10 % of sigma_t (ratio {s/0.4e6:.3f})")
+s, _, _ = plate(l=0.25, a=0, W=8, H=12, emax=6.0e-4)
+check(s / 0.4e6 < 0.85, f"strip (l = 0.25 m), default rule: {s/1e3:.1f} kPa, below 0.85 sigma_t (ratio {s/0.4e6:.3f})")
 
 res = {}
 for name, mat in (("gf", GF), ("old", OLD)):
@@ -52,15 +73,20 @@ co = res[("old", 0.1)] / res[("old", 0.2)] - 1
 check(abs(cg) < 0.10, f"fracture-energy set: l 0.2 -> 0.1 m changes the notched strength by {100*cg:+.1f} % (< 10 %)")
 check(abs(co) > 0.20, f"strength-only set: l 0.2 -> 0.1 m changes it by {100*co:+.1f} % (> 20 %: its toughness depends on l)")
 
-_, out = run(IND, wd, dict(material=GF, l=1.0, contacts="no", water="no", clear="no", budget="no", dmax=0.001,
-                           out=os.path.join(wd, "ind.dat")))
-m = re.search(r"type 1: u_t = Ft/k = (\S+), u_f = 2W/Ft = (\S+) \((\S+) u_t\)", out)
-check(m is not None and abs(float(m.group(3)) - 1.0) < 1e-6, "l = 1 m > (pi/4) l_ch / c^2: the set lowers Ft to sqrt(2 k W) (u_f = u_t)")
-dt1 = float(re.search(r"time step (\S+) s", out).group(1))
-_, out = run(IND, wd, dict(material=GF, l=0.5, contacts="no", water="no", clear="no", budget="no", dmax=0.001,
-                           out=os.path.join(wd, "ind.dat")))
-dt2 = float(re.search(r"time step (\S+) s", out).group(1))
-m = re.search(r"\((\S+) u_t\)", out)
+def element(l):
+    _, out = run(IND, wd, dict(material=GF, l=l, contacts="no", water="no", clear="no", budget="no", dmax=0.001,
+                               out=os.path.join(wd, "ind.dat")))
+    m = re.search(r"type 1: u_t = Ft/k = (\S+), u_f = 2W/Ft = (\S+) \((\S+) u_t\)", out)
+    dt = float(re.search(r"time step (\S+) s", out).group(1))
+    return float(m.group(1)) * 1.0e9, float(m.group(3)), dt
+
+
+ALPHA = 1.95
+ft1, duct1, dt1 = element(1.0)
+ft2, duct2, dt2 = element(0.5)
+for l, ft, duct in ((1.0, ft1, duct1), (0.5, ft2, duct2)):
+    want = 0.25e6 * l ** 0.5 / ALPHA
+    check(abs(ft / want - 1) < 1e-3, f"l = {l:g} m: Ft = {ft:.6g} N = K_IC h sqrt(l) / alpha ({want:.6g} N)")
+    check(abs(duct / (3.141592653589793 * ALPHA ** 2 / 4) - 1) < 1e-3, f"l = {l:g} m: u_f / u_t = {duct:.4g} = pi alpha^2 / 4")
 check(abs(dt1 - 1.78e-4) < 1e-12 and abs(dt2 / dt1 - 0.5) < 1e-9, f"the deck's time step: {dt1:.6g} s at l = 1 m, {dt2:.6g} s at l = 0.5 m")
-check(m is not None and float(m.group(1)) == 1.0, f"l = 0.5 m: u_f/u_t = {m.group(1) if m else '?'} (l_ch/l = 0.78: still the strength-lowered element)")
 finish()

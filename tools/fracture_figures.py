@@ -1,11 +1,12 @@
 #!/usr/bin/python3
-"""Figure of examples/fracture: stress against nominal strain of the centre-cracked
-plates and strips (work/*.dat of run.sh), with LEFM's failure stress of each plate and
-sigma_t as lines.
+"""Figure of examples/fracture (results.txt and work/*.dat of run.sh):
+left, the failure stress of the centre-cracked plates scaled with the lattice
+(W = H = 64 l, a = 8 l and 16 l) over LEFM's, against l_ch / l, for both rules of the
+material set (ice_rule toughness and strength); middle, the strips' failure stress over
+sigma_t against l; right, stress against nominal strain of the plates at l = 1 m.
 
   /usr/bin/python3 tools/fracture_figures.py [examples/fracture] [doc/figures/fracture-plate.png]
 """
-import math
 import os
 import re
 import sys
@@ -17,32 +18,52 @@ import matplotlib.pyplot as plt
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ex = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "examples", "fracture")
 out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "doc", "figures", "fracture-plate.png")
-KIC, SIGT, W = 0.25e6, 0.4e6, 16.0
 
-fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-for name in sorted(os.listdir(os.path.join(ex, "work"))):
-    if not name.endswith(".dat"):
-        continue
-    rows = [list(map(float, ln.split())) for ln in open(os.path.join(ex, "work", name)) if ln.strip() and not ln.startswith("#")]
-    e = [r[1] for r in rows]
-    s = [r[2] / 1e3 for r in rows]
-    m = re.match(r"(plate|strip)_l([0-9.]+)(?:_a([0-9.]+))?\.dat", name)
+plates, strips = {}, {}
+for line in open(os.path.join(ex, "results.txt")):
+    name = line.split()[0]
+    m = re.match(r"(toughness|strength)_(plate|strip)_l([0-9.]+)(?:_a(\d+))?$", name)
     if not m:
         continue
-    if m.group(1) == "plate":
-        a = float(m.group(3))
-        ax[0].plot([x * 1e3 for x in e], s, label=f"l = {m.group(2)} m, a = {a:g} m")
+    l = float(m.group(3))
+    lch = float(re.search(r"l_ch = E G_F / sigma_t\^2 = ([0-9.e+-]+) m", line).group(1))
+    if m.group(2) == "plate":
+        ratio = float(re.search(r"LEFM .*; ratio ([0-9.]+)", line).group(1))
+        plates.setdefault((m.group(1), m.group(4)), []).append((lch / l, ratio))
     else:
-        ax[1].plot([x * 1e3 for x in e], s, label=f"l = {m.group(2)} m")
-for a, ls in ((2.0, "--"), (4.0, ":")):
-    ax[0].axhline(KIC / math.sqrt(math.pi * a) * math.sqrt(math.cos(math.pi * a / W)) / 1e3, color="k", ls=ls, lw=0.8,
-                  label=f"LEFM, a = {a:g} m")
-ax[1].axhline(SIGT / 1e3, color="k", ls="--", lw=0.8, label="sigma_t")
-ax[0].set_title("centre-cracked plate W = H = 16 m (sea_ice_gf)")
-ax[1].set_title("un-notched strip 8 m x 12 m (sea_ice_gf)")
+        ratio = float(re.search(r"sigma_t = [0-9.e+]+ Pa, ratio ([0-9.]+)", line).group(1))
+        strips.setdefault(m.group(1), []).append((l, ratio))
+
+fig, ax = plt.subplots(1, 3, figsize=(14, 4))
+style = {"toughness": "o-", "strength": "s--"}
+for (rule, a), pts in sorted(plates.items()):
+    pts.sort()
+    ax[0].plot([p[0] for p in pts], [p[1] for p in pts], style[rule], label=f"ice_rule {rule}, a = {a} l")
+ax[0].axhspan(0.9, 1.1, color="0.9")
+ax[0].axhline(1.0, color="k", lw=0.8)
+ax[0].set_xscale("log")
+ax[0].set_xlabel("l_ch / l")
+ax[0].set_ylabel("failure stress / LEFM")
+ax[0].set_title("centre-cracked plate, W = H = 64 l")
+for rule, pts in sorted(strips.items()):
+    pts.sort()
+    ax[1].plot([p[0] for p in pts], [p[1] for p in pts], style[rule], label=f"ice_rule {rule}")
+ax[1].axhline(1.0, color="k", lw=0.8)
+ax[1].set_xscale("log")
+ax[1].set_xlabel("l (m)")
+ax[1].set_ylabel("failure stress / sigma_t")
+ax[1].set_title("un-notched strip, 32 l x 48 l")
+for name in sorted(os.listdir(os.path.join(ex, "work"))):
+    m = re.match(r"(toughness|strength)_plate_l1_a(\d+)\.dat$", name)
+    if not m:
+        continue
+    rows = [list(map(float, ln.split())) for ln in open(os.path.join(ex, "work", name)) if ln.strip() and not ln.startswith("#")]
+    ax[2].plot([r[1] * 1e3 for r in rows], [r[2] / 1e3 for r in rows], style[m.group(1)][1:] or "-",
+               label=f"ice_rule {m.group(1)}, a = {m.group(2)} m")
+ax[2].set_xlabel("nominal strain (1e-3)")
+ax[2].set_ylabel("stress on the grips (kPa)")
+ax[2].set_title("plates at l = 1 m (sea_ice_gf)")
 for x in ax:
-    x.set_xlabel("nominal strain (1e-3)")
-    x.set_ylabel("stress on the grips (kPa)")
     x.legend(fontsize=7)
 fig.tight_layout()
 os.makedirs(os.path.dirname(out), exist_ok=True)
