@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """The brittle plane indentation (w = 6 m, h = 1 m, the 50 m x 52 m sheet) at lattice
-spacings l = 1, 0.5, 0.25 m, for the strength-only material (potentials/sea_ice.brittle,
-Ft = sigma_t l h) and the strength-and-fracture-energy material
-(potentials/sea_ice_gf.brittle, bond_style ice/softening), over several lattice seeds.
+spacings l = 1, 0.5, 0.25 m (and further ones with --levels or --extra), for the
+strength-only material (`old`: potentials/sea_ice.brittle, Ft = sigma_t l h) and the
+strength-and-fracture-energy material (potentials/sea_ice_gf.brittle, bond_style
+ice/softening) under its two rules (`gf`: the default, ice_rule toughness; `gfs`:
+ice_rule strength), over several lattice seeds.
 
 Scene `paper` (default): the paper's scene to d = 0.2 m (no contacts, water or clearing):
 the peak mean indentor stress and the crack length per area at d = 0.2 m.
@@ -10,11 +12,13 @@ Scene `sustained`: the deck's full scene (contacts, water drag, clearing) to d =
 also the mean stress over d in [0.3 m, DMAX] (the sustained-loads measure).
 
 Prints, per material and l: mean peak +- standard error over the seeds, its change from
-the next coarser l, the crack length per area, the cost (nodes x steps; wall time median
-of this invocation) and the error against the finest l; writes a JSON of all runs and a
-figure of the peak against l.
+the next coarser l (of the means, and paired by seed), the crack length per area, the
+cost (nodes x steps; wall time median) and the error against the finest l; keeps a JSON
+per run in --work (a later invocation reuses them) and writes a figure of the peak
+against l.
 
-  /usr/bin/python3 bench/resolution_study.py                 # 8 seeds, about 35 min on 2 cores
+  /usr/bin/python3 bench/resolution_study.py --materials old gfs gf --extra gf:0.125:4   # about 60 min on 2 cores
+  /usr/bin/python3 bench/resolution_study.py --materials gf --seeds 24                    # 24 lattices per spacing
   /usr/bin/python3 bench/resolution_study.py --quick         # 2 seeds, l = 1 and 0.5 (about 1 min)
   /usr/bin/python3 bench/resolution_study.py --scene sustained --levels 1 0.5 --materials gf --dmax 1.0
 """
@@ -37,7 +41,7 @@ MATERIALS = {"old": (os.path.join(ROOT, "potentials", "sea_ice.brittle"), {}),
              "gfs": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {"ice_rule": "strength"}),
              "gf02": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {"sigt": "0.2e6"})}
 LABEL = {"old": "sea_ice.brittle (Ft = sigma_t l h)",
-         "gf": "sea_ice_gf.brittle (l_ch = 0.39 m)",
+         "gf": "sea_ice_gf.brittle (default: ice_rule toughness)",
          "gfs": "sea_ice_gf.brittle, ice_rule strength",
          "gf02": "sea_ice_gf.brittle, sigma_t 0.2 MPa (l_ch = 1.56 m)"}
 SEEDS = [4871, 11, 22, 33, 44, 55, 66, 77]
@@ -192,7 +196,7 @@ def main():
         ax.set_xticklabels([f"{l:g}" for l in allls])
         ax.set_xlabel("lattice spacing l (m)")
         ax.set_ylabel("peak mean indentor stress (MPa)")
-        ax.set_title(f"w = 6 m, h = 1 m; mean +- s.e. of {len(seeds)} lattices (grey: each)")
+        ax.set_title("w = 6 m, h = 1 m; mean +- s.e. over the lattices (grey: each)", fontsize=10)
         ax.legend(fontsize=8)
         fig.tight_layout()
         os.makedirs(os.path.dirname(a.figure), exist_ok=True)

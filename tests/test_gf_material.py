@@ -17,7 +17,8 @@ bond_style ice/softening), reduced from examples/fracture:
    fails at the same stress within 10 %; the strength-only set (potentials/sea_ice.brittle,
    Ft = sigma_t l h) changes by more than 20 % (its toughness grows as sqrt(l)).
 5. The element the set derives at l = 1 and 0.5 m: Ft = K_IC h sqrt(l) / alpha and
-   u_f / u_t = pi alpha^2 / 4 (it softens), and the deck's time step scales with l.
+   u_f / u_t = pi alpha^2 / 4 (it softens), and the deck's time step scales with l;
+   an unknown ice_rule is an error.
 """
 import os
 import re
@@ -89,4 +90,6 @@ for l, ft, duct in ((1.0, ft1, duct1), (0.5, ft2, duct2)):
     check(abs(ft / want - 1) < 1e-3, f"l = {l:g} m: Ft = {ft:.6g} N = K_IC h sqrt(l) / alpha ({want:.6g} N)")
     check(abs(duct / (3.141592653589793 * ALPHA ** 2 / 4) - 1) < 1e-3, f"l = {l:g} m: u_f / u_t = {duct:.4g} = pi alpha^2 / 4")
 check(abs(dt1 - 1.78e-4) < 1e-12 and abs(dt2 / dt1 - 0.5) < 1e-9, f"the deck's time step: {dt1:.6g} s at l = 1 m, {dt2:.6g} s at l = 0.5 m")
+rc, out = run(IND, wd, dict(material=GF, ice_rule="bogus", dmax=0.001, out=os.path.join(wd, "ind.dat")), expect_ok=False)
+check(rc != 0 and "ice_rule must be toughness or strength, got bogus" in out, "an unknown ice_rule ends the run with a message naming it")
 finish()
