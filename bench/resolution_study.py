@@ -17,7 +17,7 @@ cost (nodes x steps; wall time median) and the error against the finest l; keeps
 per run in --work (a later invocation reuses them) and writes a figure of the peak
 against l.
 
-  /usr/bin/python3 bench/resolution_study.py --materials old gfs gf --extra gf:0.125:4   # about 60 min on 2 cores
+  /usr/bin/python3 bench/resolution_study.py --materials old gfs gf --extra gf:0.125:8   # about 95 min on 2 cores
   /usr/bin/python3 bench/resolution_study.py --materials gf --seeds 24                    # 24 lattices per spacing
   /usr/bin/python3 bench/resolution_study.py --quick         # 2 seeds, l = 1 and 0.5 (about 1 min)
   /usr/bin/python3 bench/resolution_study.py --scene sustained --levels 1 0.5 --materials gf --dmax 1.0

@@ -9,8 +9,8 @@
 # Runs NP at a time (default 2), writes results.txt (one line per run) and prints the
 # table of examples/fracture/README.md.
 #
-#   sh run.sh                       # about 3 min on 2 cores
-#   FINE=yes sh run.sh              # adds l = 0.05 m, a = 2 and 4 m (about 7 more minutes)
+#   sh run.sh                       # about 1 min on 2 cores
+#   FINE=yes sh run.sh              # adds l = 0.05 m, a = 2 and 4 m (about 4 more minutes)
 #   MATERIAL=../../potentials/freshwater_ice_gf.brittle sh run.sh
 set -eu
 cd "$(dirname "$0")"
