@@ -6,10 +6,14 @@ indentation at 0.11 m/s, with the deck's defaults: damped contacts, water drag, 
 - fix ice/clear: the nodes it removes are gone from the atom count, their mass is the
   node mass times their number, the broken-bond count never falls when they leave, and
   the same holds on 2 MPI ranks;
+- tools/standoff.py on the same run (bonds dumped): at step 0 the rigid sheet (nodes
+  with at least 4 intact bonds) is all but the side nodes of every other row and the
+  corners, and touches the indentor's face; once bonds break, fewer nodes are rigid;
 - fix ice/water alone: a node coasting through water slows as 1/v = 1/v0 + c t / m.
 Bad input of both fixes: tests/test_bad_input.py."""
 import math
 import os
+import subprocess
 from icetest import ROOT, check, finish, read_columns, run, thermo, workdir
 
 deck = os.path.join(ROOT, "examples", "indentation", "in.indentation")
@@ -22,7 +26,8 @@ NODE_MASS = 910.0 * math.sqrt(3.0) / 2.0    # potentials/sea_ice.brittle, l = h 
 # contact-dissipation water removed nremoved
 for np in (1, 2):
     out = f"budget_np{np}.dat"
-    _, log = run(deck, wd, dict(base, out=out), np=np)
+    extra = {"fdump": "yes", "imgevery": 4000, "fdumpfile": os.path.join(wd, "bonds.dump")} if np == 1 else {}
+    _, log = run(deck, wd, dict(base, out=out, **extra), np=np)
     rows = read_columns(os.path.join(wd, out))
     worst, n = 0.0, 0
     for r in rows:
@@ -48,6 +53,22 @@ for np in (1, 2):
     nlocal = [line for line in log.splitlines() if line.startswith("Nlocal:")]
     left = round(float(nlocal[-1].split()[1]) * np) if nlocal else -1
     check(left == created - removed, f"{np} rank(s): {left} atoms at the end = {created} - {removed} removed")
+
+# tools/standoff.py: where the rigid sheet is against the indentor
+tool = os.path.join(ROOT, "tools", "standoff.py")
+res = subprocess.run(["/usr/bin/python3", tool, os.path.join(wd, "bonds.dump"), os.path.join(wd, "budget_np1.dat")],
+                     capture_output=True, text=True, timeout=300)
+print(res.stdout[-1500:], res.stderr[-1500:])
+table = [line.split("|")[1:-1] for line in res.stdout.splitlines() if line.startswith("| ") and line[2].isdigit()]
+check(res.returncode == 0 and len(table) >= 5, f"standoff.py reads the dumps ({len(table)} steps)")
+if table:
+    step0 = [float(c) for c in table[0]]
+    # 30 x 24 nodes: only the side nodes of every other row (3 bonds) and the corners
+    # keep fewer than 4 bonds: at most 24 + 4 of them
+    check(step0[0] == 0 and abs(step0[2]) < 0.01 and 30 * 24 - 28 <= step0[4] < 30 * 24,
+          f"step 0: the rigid sheet ({int(step0[4])} of {30 * 24} nodes) touches the face (stand-off {step0[2]} m)")
+    last = [float(c) for c in table[-1]]
+    check(last[4] < step0[4], f"after the failure fewer nodes are rigid ({int(last[4])} < {int(step0[4])})")
 
 # fix ice/water alone: one node, no forces, v0 = 2 m/s along x
 one = """

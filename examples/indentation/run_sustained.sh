@@ -4,7 +4,7 @@
 # lattices with and without those mechanisms. Figures and tables from
 # tools/sustained_figures.py (Debian /usr/bin/python3, numpy, matplotlib).
 #
-#   sh run_sustained.sh            (from any directory; about 12 min on 2 cores)
+#   sh run_sustained.sh            (from any directory; about 4 min on 2 cores)
 #   RUN=no sh run_sustained.sh     (figures and tables from the files already there)
 #
 # Settings (environment): LMP (default ../../build/lmp_ice), SEEDS (long records,
@@ -13,7 +13,9 @@
 # NPAR (runs at a time, default 2).
 # Writes sus_*.dat and log.sus_* (long records), peak_*.dat (first-peak study),
 # fig_sustained_record.png, fig_sustained_budget.png, fig_sustained_speeds.png and
-# sustained_summary.md.
+# sustained_summary.md; a 16 m record (long_d16.dat, 145 s at 0.11 m/s, with bond dumps
+# every 20000 steps) and, from tools/standoff.py, where the rigid sheet is against the
+# indentor: fig_sustained_standoff.png and standoff.md.
 set -e
 cd "$(dirname "$0")"
 LMP=${LMP:-../../build/lmp_ice}
@@ -37,6 +39,8 @@ if [ "${RUN:-yes}" = yes ]; then
     echo "sus_v0.3_w6_seed4871 -var v 0.3 -var dmax 5.46" >> "$jobs"
     echo "sus_v0.11_w12_seed4871 -var v 0.11 -var dmax 2.0 -var w 12.0" >> "$jobs"
     echo "sus_plain_v0.11_w6_seed4871 -var v 0.11 -var dmax 2.0 $OFF -var erest 1.0" >> "$jobs"
+    # 16 m of indentation (145 s), with the bonds dumped: the stand-off of the rigid sheet
+    echo "long_d16 -var v 0.11 -var dmax 16.0 -var fdump yes -var imgevery 20000 -var fdumpfile long_d16.bonds" >> "$jobs"
     # first peak: 8 lattices, 0.4 and 1.0 MPa; plain deck, defaults, and the other
     # reading of the paper's +-0.15 l (exactly +-0.15 l, random sign)
     for s in $PSEEDS; do
@@ -59,3 +63,5 @@ if [ "${RUN:-yes}" = yes ]; then
     xargs -P "$NPAR" -L 1 sh -c 'name=$1; shift; t0=$(date +%s); '"$LMP"' -in in.indentation -var out $name.dat -log log.$name -echo none -screen none "$@"; echo "$name: $(($(date +%s)-t0)) s"' sh < "$jobs"
 fi
 "$PYTHON" ../../tools/sustained_figures.py .
+"$PYTHON" ../../tools/standoff.py long_d16.bonds long_d16.dat --fig fig_sustained_standoff.png > standoff.md
+cat standoff.md
