@@ -10,17 +10,21 @@ RECORD: the deck's output file (time, displacement, mean indentor stress, ...).
 At every dumped step: a node is rigid where it keeps at least 4 intact bonds (2 d: the
 count a central-force network in d = 2 needs to carry a load, Maxwell's rule; the intact
 lattice has 6), and the sheet is every set of at least --min-nodes rigid nodes joined by
-intact bonds between rigid nodes (the intact sheet, or its large pieces once it has split). A damaged node with fewer intact bonds belongs to a floppy network
-or a loose chunk: it carries load only through contacts once it is packed. The
-stand-off is the gap between the indentor's face and the nearest disk (radius l/2) of
-the sheet in front of the indentor (nodes whose x lies within the indentor's width);
-the buffer is the number of nodes in front of the indentor, between its face and the
-sheet, that are not part of the sheet. The face and the
-indentor's span come from the deck's geometry at step 0: face at the front row's lowest
-y minus l/2, centred on the sheet's x range. Prints a table; with --fig draws the mean
-indentor stress and the stand-off against the displacement.
+intact bonds between rigid nodes (the intact sheet, or its large pieces once it has
+split). A damaged node with fewer intact bonds belongs to a floppy network or a loose
+chunk: it carries load only through contacts once it is packed. The stand-off is the gap
+between the indentor's face and the nearest disk (radius l/2) of the sheet in front of
+the indentor (nodes within l/2 of its span along x, their distance to its end points
+where they lie beyond its ends); the buffer is the number of nodes in front of the
+indentor, nearer to it than the sheet, that are not part of the sheet (loose nodes,
+floppy ones, small rigid pieces). The face and the indentor's span come from the deck's
+geometry at step 0: face at the front row's lowest y minus l/2, centred on the sheet's x
+range, width --w (give the run's -var w). Prints a table and the record's statistics
+(tools/sustained_figures.py's definitions); with --fig draws the mean indentor stress
+and the stand-off against the displacement.
 """
 import argparse
+import os
 import sys
 
 import numpy as np
@@ -36,7 +40,8 @@ def blocks(path):
         lines = part.split("\n")
         step = int(lines[0])
         n = int(lines[2])
-        rows = np.array([line.split() for line in lines[8:8 + n]], dtype=float).reshape(n, -1)
+        ncols = len(lines[7].split()) - 2    # "ITEM: ATOMS id x y" or "ITEM: ENTRIES c_1 ..."
+        rows = np.array([line.split() for line in lines[8:8 + n]], dtype=float).reshape(n, ncols)
         yield step, rows
 
 
@@ -73,8 +78,9 @@ def main():
     ap.add_argument("--fig", help="figure to write (png)")
     a = ap.parse_args()
 
-    rec = np.loadtxt(a.record)
+    rec = np.loadtxt(a.record, ndmin=2)
     step_rec, disp_rec, stress_rec = rec[:, 0], rec[:, 2], rec[:, 3]
+    where = {int(st): k for k, st in enumerate(step_rec)}
     atoms = dict(blocks(a.bonds + ".atoms"))
     rows = []
     face = x1 = x2 = None
@@ -86,10 +92,15 @@ def main():
         if face is None:
             if step != 0:
                 sys.exit("standoff.py: the dumps must start at step 0 (the deck's geometry)")
-            face = y[y < y.min() + 0.25 * a.l].min() - 0.5 * a.l
+            # the deck's indentor: centred on the sheet, l/2 below its front row (which is
+            # jittered along x only, so its lowest y is the row's y)
+            face = y.min() - 0.5 * a.l
             xc = 0.5 * (x.min() + x.max())
             x1, x2 = xc - 0.5 * a.w, xc + 0.5 * a.w
-        intact = b[b[:, 3] == 0][:, :2] if len(b) else np.zeros((0, 2))
+        if step not in where:
+            sys.exit(f"standoff.py: step {step} of the dumps is not a row of {a.record} "
+                     "(dump every a multiple of the deck's outevery)")
+        intact = b[b[:, 3] == 0][:, :2]
         index = {int(t): k for k, t in enumerate(ids)}
         coord = np.zeros(len(ids), dtype=int)
         for i, j in intact:
@@ -100,12 +111,15 @@ def main():
         both = [(i, j) for i, j in intact
                 if int(i) in index and int(j) in index and rigid[index[int(i)]] and rigid[index[int(j)]]]
         sheet = large_clusters(ids, both, a.min_nodes) & rigid
-        span = (x > x1) & (x < x2) & (y > face - a.l)
+        # in front of the indentor: the nodes whose disk can reach the segment from the
+        # ice's side; their distance from it (to its end points beyond its ends)
+        span = (x > x1 - 0.5 * a.l) & (x < x2 + 0.5 * a.l) & (y > face)
+        dist = np.hypot(x - np.clip(x, x1, x2), y - face)
         front = span & sheet
-        gap = (y[front].min() - face - 0.5 * a.l) if front.any() else np.nan
-        ysheet = y[front].min() if front.any() else np.inf
-        buffer = int((span & ~sheet & (y < ysheet)).sum())
-        k = int(np.argmin(np.abs(step_rec - step)))
+        gap = dist[front].min() - 0.5 * a.l if front.any() else np.nan
+        reach = dist[front].min() if front.any() else np.inf
+        buffer = int((span & ~sheet & (dist < reach)).sum())
+        k = where[step]
         rows.append((step, disp_rec[k], gap, buffer, int(sheet.sum()), len(ids)))
 
     print("| step | displacement (m) | stand-off of the rigid sheet (m) | nodes in the buffer | sheet nodes | nodes |")
@@ -115,8 +129,22 @@ def main():
     after = [r for r in rows if r[1] > 1.0 and np.isfinite(r[2])]
     if after:
         g = np.array([r[2] for r in after])
-        print(f"\nafter d = 1 m: stand-off mean {g.mean():.2f} m, min {g.min():.2f} m, max {g.max():.2f} m "
-              f"({len(after)} frames); in contact (stand-off < 0.05 l) in {np.mean(g < 0.05 * a.l):.0%} of them")
+        print(f"\nafter d = 1 m (dumps at d = {after[0][1]:.2f}-{after[-1][1]:.2f} m): stand-off mean {g.mean():.2f} m, "
+              f"min {g.min():.2f} m, max {g.max():.2f} m ({len(after)} dumps); in contact (stand-off < 0.05 l) "
+              f"in {np.mean(g < 0.05 * a.l):.0%} of them")
+    # the record itself, with the definitions of tools/sustained_figures.py
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from sustained_figures import analyse
+    _, res = analyse(a.record)
+    line = (f"\nrecord: first peak {res['peak'] / 1e6:.2f} MPa at d = {res['dpeak']:.3f} m, "
+            f"{res['tend']:.1f} s to d = {res['dend']:.2f} m")
+    if "mean" in res:
+        line += (f"; after the first peak: mean {res['mean'] / 1e6:.3f} MPa, 99th percentile "
+                 f"{res['p99'] / 1e6:.2f} MPa, largest {res['tmax_after'] / 1e6:.2f} MPa, "
+                 f"zero load (< 1 kPa) {res['zero']:.0%} of the time")
+    if "closure" in res:
+        line += f"; energy budget closed within {res['closure']:.2%}, {int(res['removed_nodes'])} nodes removed"
+    print(line)
 
     if a.fig:
         import matplotlib
@@ -133,7 +161,7 @@ def main():
         ax.set_title("load, and the rigid sheet's distance from the indentor")
         fig.tight_layout()
         fig.savefig(a.fig, dpi=110)
-        print(f"wrote {a.fig}")
+        print(f"wrote {a.fig}", file=sys.stderr)
 
 
 if __name__ == "__main__":

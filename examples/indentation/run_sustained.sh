@@ -63,5 +63,5 @@ if [ "${RUN:-yes}" = yes ]; then
     xargs -P "$NPAR" -L 1 sh -c 'name=$1; shift; t0=$(date +%s); '"$LMP"' -in in.indentation -var out $name.dat -log log.$name -echo none -screen none "$@"; echo "$name: $(($(date +%s)-t0)) s"' sh < "$jobs"
 fi
 "$PYTHON" ../../tools/sustained_figures.py .
-"$PYTHON" ../../tools/standoff.py long_d16.bonds long_d16.dat --fig fig_sustained_standoff.png > standoff.md
+"$PYTHON" ../../tools/standoff.py long_d16.bonds long_d16.dat --l 1.0 --w 6.0 --fig fig_sustained_standoff.png > standoff.md
 cat standoff.md
