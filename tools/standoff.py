@@ -29,26 +29,21 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lammps_dump import read_dump    # noqa: E402
+from sustained_figures import analyse    # noqa: E402
+
 RIGID = 4    # intact bonds of a rigid node in 2-D (2 d)
 
 
-def blocks(path):
-    """(step, rows) of a LAMMPS dump, one block per dumped step"""
-    with open(path) as f:
-        text = f.read()
-    for part in text.split("ITEM: TIMESTEP\n")[1:]:
-        lines = part.split("\n")
-        step = int(lines[0])
-        n = int(lines[2])
-        ncols = len(lines[7].split()) - 2    # "ITEM: ATOMS id x y" or "ITEM: ENTRIES c_1 ..."
-        rows = np.array([line.split() for line in lines[8:8 + n]], dtype=float).reshape(n, ncols)
-        yield step, rows
+def frames(path):
+    """{step: rows} of a LAMMPS text dump, its columns in the dump's order"""
+    return {step: np.column_stack(list(cols.values())) for step, cols in read_dump(path)}
 
 
-def large_clusters(ids, bonds, nmin):
-    """mask of ids in the sets of at least nmin nodes joined by the bonds"""
-    index = {int(t): k for k, t in enumerate(ids)}
-    parent = list(range(len(ids)))
+def large_clusters(n, pairs, nmin):
+    """mask of the n nodes in the sets of at least nmin nodes joined by pairs (indices)"""
+    parent = list(range(n))
 
     def find(a):
         while parent[a] != a:
@@ -56,14 +51,11 @@ def large_clusters(ids, bonds, nmin):
             a = parent[a]
         return a
 
-    for i, j in bonds:
-        a, b = index.get(int(i)), index.get(int(j))
-        if a is None or b is None:
-            continue
+    for a, b in pairs:
         ra, rb = find(a), find(b)
         if ra != rb:
             parent[ra] = rb
-    roots = np.array([find(k) for k in range(len(ids))])
+    roots = np.array([find(k) for k in range(n)])
     values, counts = np.unique(roots, return_counts=True)
     return np.isin(roots, values[counts >= nmin])
 
@@ -81,10 +73,10 @@ def main():
     rec = np.loadtxt(a.record, ndmin=2)
     step_rec, disp_rec, stress_rec = rec[:, 0], rec[:, 2], rec[:, 3]
     where = {int(st): k for k, st in enumerate(step_rec)}
-    atoms = dict(blocks(a.bonds + ".atoms"))
+    atoms = frames(a.bonds + ".atoms")
     rows = []
     face = x1 = x2 = None
-    for step, b in blocks(a.bonds):
+    for step, b in frames(a.bonds).items():
         if step not in atoms:
             continue
         at = atoms[step]
@@ -100,17 +92,13 @@ def main():
         if step not in where:
             sys.exit(f"standoff.py: step {step} of the dumps is not a row of {a.record} "
                      "(dump every a multiple of the deck's outevery)")
-        intact = b[b[:, 3] == 0][:, :2]
+        # the intact bonds as pairs of node indices (a bond to a node that left is dropped)
         index = {int(t): k for k, t in enumerate(ids)}
-        coord = np.zeros(len(ids), dtype=int)
-        for i, j in intact:
-            for t in (i, j):
-                if int(t) in index:
-                    coord[index[int(t)]] += 1
+        pairs = np.array([(index[int(i)], index[int(j)]) for i, j, _, broken in b
+                          if broken == 0 and int(i) in index and int(j) in index], dtype=int).reshape(-1, 2)
+        coord = np.bincount(pairs.ravel(), minlength=len(ids))
         rigid = coord >= RIGID
-        both = [(i, j) for i, j in intact
-                if int(i) in index and int(j) in index and rigid[index[int(i)]] and rigid[index[int(j)]]]
-        sheet = large_clusters(ids, both, a.min_nodes) & rigid
+        sheet = large_clusters(len(ids), pairs[rigid[pairs[:, 0]] & rigid[pairs[:, 1]]], a.min_nodes) & rigid
         # in front of the indentor: the nodes whose disk can reach the segment from the
         # ice's side; their distance from it (to its end points beyond its ends)
         span = (x > x1 - 0.5 * a.l) & (x < x2 + 0.5 * a.l) & (y > face)
@@ -133,8 +121,6 @@ def main():
               f"min {g.min():.2f} m, max {g.max():.2f} m ({len(after)} dumps); in contact (stand-off < 0.05 l) "
               f"in {np.mean(g < 0.05 * a.l):.0%} of them")
     # the record itself, with the definitions of tools/sustained_figures.py
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    from sustained_figures import analyse
     _, res = analyse(a.record)
     line = (f"\nrecord: first peak {res['peak'] / 1e6:.2f} MPa at d = {res['dpeak']:.3f} m, "
             f"{res['tend']:.1f} s to d = {res['dend']:.2f} m")
