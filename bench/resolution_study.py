@@ -21,6 +21,12 @@ against l.
   /usr/bin/python3 bench/resolution_study.py --materials gf --seeds 24                    # 24 lattices per spacing
   /usr/bin/python3 bench/resolution_study.py --quick         # 2 seeds, l = 1 and 0.5 (about 1 min)
   /usr/bin/python3 bench/resolution_study.py --scene sustained --levels 1 0.5 --materials gf --dmax 1.0
+  /usr/bin/python3 bench/resolution_study.py --materials gf --seeds 12 --dmax 0.08 --sheet 25 25.9808 \
+      --levels 1 0.5 0.25 0.125 --extra gf:0.0625:8   # a quarter of the sheet, to just past the peak
+
+--sheet LX LY runs the deck on another sheet (its -var lx, ly); --dmax shorter than 0.2 m
+gives the same peak as the run to 0.2 m where the peak comes before it (the sea_ice_gf
+peaks all come at d <= 0.051 m; a run whose peak is within 0.8 dmax of its end is flagged).
 """
 import argparse
 import json
@@ -50,8 +56,8 @@ PEAK = re.compile(r"^ICELATTICE indentation: peak mean indentor stress = (\S+) P
 WALL = re.compile(r"^Total wall time: (\d+):(\d+):(\d+)", re.M)
 
 
-def run_one(lmp, work, scene, mat, l, seed, dmax):
-    name = f"{scene}_{mat}_l{l:g}_s{seed}_d{dmax:g}"
+def run_one(lmp, work, scene, mat, l, seed, dmax, sheet=None):
+    name = f"{scene}_{mat}_l{l:g}_s{seed}_d{dmax:g}" + (f"_x{sheet[0]:g}y{sheet[1]:g}" if sheet else "")
     res = os.path.join(work, name + ".json")
     if os.path.exists(res):
         return json.load(open(res))
@@ -62,6 +68,8 @@ def run_one(lmp, work, scene, mat, l, seed, dmax):
            "-var", "outevery", str(max(1, int(round(10 * l))))]
     for k, v in MATERIALS[mat][1].items():
         cmd += ["-var", k, v]
+    if sheet:
+        cmd += ["-var", "lx", "%g" % sheet[0], "-var", "ly", "%g" % sheet[1]]
     if scene == "paper":
         cmd += ["-var", "contacts", "no", "-var", "water", "no", "-var", "clear", "no", "-var", "budget", "no"]
     else:
@@ -86,7 +94,7 @@ def run_one(lmp, work, scene, mat, l, seed, dmax):
     dfix = min(0.2, dmax)
     i = min(range(len(d)), key=lambda j: abs(d[j] - dfix))
     sus = [sv for dv, sv in zip(d, s) if dv >= 0.3]
-    out = dict(name=name, scene=scene, mat=mat, l=l, seed=seed, dmax=dmax, wall=wall,
+    out = dict(name=name, scene=scene, mat=mat, l=l, seed=seed, dmax=dmax, sheet=sheet, wall=wall,
                nodes=int(loop.group(4)), steps=int(loop.group(3)), peak=float(PEAK.search(text).group(1)),
                dpeak=float(PEAK.search(text).group(2)), crack=c[i], dcrack=d[i],
                sustained=(statistics.mean(sus) if sus else None))
@@ -111,6 +119,8 @@ def main():
     ap.add_argument("--np", type=int, default=2, help="runs at a time")
     ap.add_argument("--extra", nargs="*", default=[], metavar="MAT:L:SEEDS",
                     help="further runs of material MAT at spacing L with the first SEEDS seeds (e.g. gf:0.125:4)")
+    ap.add_argument("--sheet", type=float, nargs=2, default=None, metavar=("LX", "LY"),
+                    help="sheet width and length (m) instead of the deck's 50 m x 51.9615 m")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--work", default=os.path.join(ROOT, "bench", "work-resolution"))
     ap.add_argument("--figure", default=os.path.join(ROOT, "doc", "figures", "resolution-peak.png"))
@@ -130,14 +140,17 @@ def main():
     jobs.sort(key=lambda j: j[1])
     t0 = time.perf_counter()
     with ThreadPoolExecutor(max_workers=a.np) as pool:
-        futs = [pool.submit(run_one, a.lmp, a.work, a.scene, m, l, s, dmax) for m, l, s in jobs]
+        futs = [pool.submit(run_one, a.lmp, a.work, a.scene, m, l, s, dmax, a.sheet) for m, l, s in jobs]
         runs = []
         for f in futs:
             r = f.result()
             runs.append(r)
+            if r["dpeak"] > 0.8 * dmax:
+                print(f"  WARNING: {r['name']} peaks at d = {r['dpeak']:.3f} m, near the run's end (d = {dmax} m): "
+                      "a larger peak may lie beyond it; run to a larger --dmax", flush=True)
             print(f"  {r['name']}: peak {r['peak']/1e6:.3f} MPa, crack/area {r['crack']:.4f} 1/m, "
                   f"{r['nodes']} nodes x {r['steps']} steps, {r['wall']:.1f} s", flush=True)
-    print(f"# {len(runs)} runs, {time.perf_counter()-t0:.0f} s in this invocation, {a.np} at a time; scene {a.scene}, d to {dmax} m; seeds {' '.join(map(str, seeds))}")
+    print(f"# {len(runs)} runs, {time.perf_counter()-t0:.0f} s in this invocation, {a.np} at a time; scene {a.scene}, d to {dmax} m; sheet {'%g m x %g m' % tuple(a.sheet) if a.sheet else '50 m x 51.9615 m'}; seeds {' '.join(map(str, seeds))}")
     print()
     cols = "| material | l (m) | w/l | lattices | mean peak (MPa) +- s.e. | change from coarser l | paired change +- s.e. | error vs finest | crack/area at d = %g m (1/m) +- s.e. |" % min(0.2, dmax)
     if a.scene == "sustained":
@@ -184,7 +197,7 @@ def main():
         fig, ax = plt.subplots(figsize=(5.5, 4))
         for m, mk in zip(a.materials, "osd^v"):
             ls = sorted(l for (mm, l) in summary if mm == m)
-            ax.errorbar(ls, [summary[(m, l)][0] / 1e6 for l in ls], yerr=[summary[(m, l)][1] / 1e6 for l in ls],
+            ax.errorbar(ls, [summary[(m, l)][0] / 1e6 for l in ls], yerr=[summary[(m, l)][1] / 1e6 if summary[(m, l)][1] == summary[(m, l)][1] else 0.0 for l in ls],
                         marker=mk, capsize=3, label=LABEL[m])
             for l in ls:
                 ax.plot([l] * len([r for r in runs if r["mat"] == m and r["l"] == l]),
@@ -196,7 +209,8 @@ def main():
         ax.set_xticklabels([f"{l:g}" for l in allls])
         ax.set_xlabel("lattice spacing l (m)")
         ax.set_ylabel("peak mean indentor stress (MPa)")
-        ax.set_title("w = 6 m, h = 1 m; mean +- s.e. over the lattices (grey: each)", fontsize=10)
+        sheet = "%g m x %g m sheet, " % tuple(a.sheet) if a.sheet else ""
+        ax.set_title(f"w = 6 m, h = 1 m, {sheet}to d = {dmax:g} m; mean +- s.e. (grey: each lattice)", fontsize=9)
         ax.legend(fontsize=8)
         fig.tight_layout()
         os.makedirs(os.path.dirname(a.figure), exist_ok=True)
