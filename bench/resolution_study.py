@@ -22,7 +22,7 @@ against l.
   /usr/bin/python3 bench/resolution_study.py --quick         # 2 seeds, l = 1 and 0.5 (about 1 min)
   /usr/bin/python3 bench/resolution_study.py --scene sustained --levels 1 0.5 --materials gf --dmax 1.0
   /usr/bin/python3 bench/resolution_study.py --materials gf --seeds 12 --dmax 0.08 --sheet 25 25.9808 \
-      --levels 1 0.5 0.25 0.125 --extra gf:0.0625:8   # a quarter of the sheet, to just past the peak
+      --levels 1 0.5 0.25 0.125 --extra gf:0.0625:8   # a quarter of the sheet, to past the peak: 73 min
 
 --sheet LX LY runs the deck on another sheet (its -var lx, ly); --dmax shorter than 0.2 m
 gives the same peak as the run to 0.2 m where the peak comes before it (the sea_ice_gf
