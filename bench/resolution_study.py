@@ -21,8 +21,8 @@ against l.
   /usr/bin/python3 bench/resolution_study.py --materials gf --seeds 24                    # 24 lattices per spacing
   /usr/bin/python3 bench/resolution_study.py --quick         # 2 seeds, l = 1 and 0.5 (about 1 min)
   /usr/bin/python3 bench/resolution_study.py --scene sustained --levels 1 0.5 --materials gf --dmax 1.0
-  /usr/bin/python3 bench/resolution_study.py --materials gf --seeds 12 --dmax 0.08 --sheet 25 25.9808 \
-      --levels 1 0.5 0.25 0.125 --extra gf:0.0625:8   # a quarter of the sheet, to past the peak: 73 min
+  /usr/bin/python3 bench/resolution_study.py --materials gf --seeds 12 --dmax 0.08 --sheet 25 25.9808 --levels 1 0.5 0.25 0.125 --extra gf:0.0625:8
+      # a quarter of the sheet, to past the peak: 73 min
 
 --sheet LX LY runs the deck on another sheet (its -var lx, ly); --dmax shorter than 0.2 m
 gives the same peak as the run to 0.2 m where the peak comes before it (the sea_ice_gf
@@ -50,6 +50,7 @@ LABEL = {"old": "sea_ice.brittle (Ft = sigma_t l h)",
          "gf": "sea_ice_gf.brittle (default: ice_rule toughness)",
          "gfs": "sea_ice_gf.brittle, ice_rule strength",
          "gf02": "sea_ice_gf.brittle, sigma_t 0.2 MPa (l_ch = 1.56 m)"}
+SHEET = (50.0, 51.9615)    # the deck's sheet (m): its -var lx, ly defaults
 SEEDS = [4871, 11, 22, 33, 44, 55, 66, 77]
 LOOP = re.compile(r"^Loop time of\s+([0-9.eE+-]+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms", re.M)
 PEAK = re.compile(r"^ICELATTICE indentation: peak mean indentor stress = (\S+) Pa at displacement (\S+) m", re.M)
@@ -120,7 +121,7 @@ def main():
     ap.add_argument("--extra", nargs="*", default=[], metavar="MAT:L:SEEDS",
                     help="further runs of material MAT at spacing L with the first SEEDS seeds (e.g. gf:0.125:4)")
     ap.add_argument("--sheet", type=float, nargs=2, default=None, metavar=("LX", "LY"),
-                    help="sheet width and length (m) instead of the deck's 50 m x 51.9615 m")
+                    help="sheet width and length (m) instead of the deck's %g m x %g m" % SHEET)
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--work", default=os.path.join(ROOT, "bench", "work-resolution"))
     ap.add_argument("--figure", default=os.path.join(ROOT, "doc", "figures", "resolution-peak.png"))
@@ -150,7 +151,7 @@ def main():
                       "a larger peak may lie beyond it; run to a larger --dmax", flush=True)
             print(f"  {r['name']}: peak {r['peak']/1e6:.3f} MPa, crack/area {r['crack']:.4f} 1/m, "
                   f"{r['nodes']} nodes x {r['steps']} steps, {r['wall']:.1f} s", flush=True)
-    print(f"# {len(runs)} runs, {time.perf_counter()-t0:.0f} s in this invocation, {a.np} at a time; scene {a.scene}, d to {dmax} m; sheet {'%g m x %g m' % tuple(a.sheet) if a.sheet else '50 m x 51.9615 m'}; seeds {' '.join(map(str, seeds))}")
+    print(f"# {len(runs)} runs, {time.perf_counter()-t0:.0f} s in this invocation, {a.np} at a time; scene {a.scene}, d to {dmax} m; sheet {'%g m x %g m' % tuple(a.sheet or SHEET)}; seeds {' '.join(map(str, seeds))}")
     print()
     cols = "| material | l (m) | w/l | lattices | mean peak (MPa) +- s.e. | change from coarser l | paired change +- s.e. | error vs finest | crack/area at d = %g m (1/m) +- s.e. |" % min(0.2, dmax)
     if a.scene == "sustained":
@@ -197,7 +198,7 @@ def main():
         fig, ax = plt.subplots(figsize=(5.5, 4))
         for m, mk in zip(a.materials, "osd^v"):
             ls = sorted(l for (mm, l) in summary if mm == m)
-            ax.errorbar(ls, [summary[(m, l)][0] / 1e6 for l in ls], yerr=[summary[(m, l)][1] / 1e6 if summary[(m, l)][1] == summary[(m, l)][1] else 0.0 for l in ls],
+            ax.errorbar(ls, [summary[(m, l)][0] / 1e6 for l in ls], yerr=[0.0 if math.isnan(summary[(m, l)][1]) else summary[(m, l)][1] / 1e6 for l in ls],
                         marker=mk, capsize=3, label=LABEL[m])
             for l in ls:
                 ax.plot([l] * len([r for r in runs if r["mat"] == m and r["l"] == l]),
