@@ -28,6 +28,7 @@ namespace {
 // (fix ice/field).
 template <bool DASHPOT, bool TALLY, bool FIELD> struct BrittleLaw {
   static constexpr bool VELOCITY = DASHPOT;
+  static constexpr bool CENTRAL = true;
   const BondIceBrittle::TypeCoeff *coeff;
   const double *r0;
   const unsigned char *status;
@@ -36,10 +37,12 @@ template <bool DASHPOT, bool TALLY, bool FIELD> struct BrittleLaw {
   const double *ft_factor, *k_factor;
   bool spring_only;    // break spring: the breaking test takes the spring's force alone
 
-  ICE_LAW_INLINE double force(int n, int type, double r, double rdot, double &energy) const
+  ICE_LAW_INLINE double force(const IceLattice::BondView &bond, double &energy) const
   {
-    const auto c = IceLattice::with_factors<FIELD>(coeff[type], n, k_factor, ft_factor);
-    const double dr = r - r0[n];
+    const int n = bond.n;
+    const double rdot = bond.rdot;
+    const auto c = IceLattice::with_factors<FIELD>(coeff[bond.type], n, k_factor, ft_factor);
+    const double dr = bond.r - r0[n];
     const double spring = c.k * dr;
     double f = DASHPOT ? spring + c.b * rdot : spring;
     // what the breaking test compares with Ft
@@ -71,7 +74,7 @@ template <bool DASHPOT, bool TALLY, bool FIELD> struct BrittleLaw {
 }    // namespace
 
 BondIceBrittle::BondIceBrittle(LAMMPS *lmp) :
-    IceBondBase(lmp, "ice/brittle", Store::NVALUES_BRITTLE), break_spring(0)
+    IceBondBase(lmp, "ice/brittle"), break_spring(0)
 {
   using Args = IceLattice::ArgParser;
   declare_coeffs({{"k", &k, Args::NONNEG, false}, {"b", &b, Args::NONNEG, false}, {"Ft", &ft, Args::NONNEG, true}});
@@ -95,7 +98,7 @@ void BondIceBrittle::compute_bonds()
             store->ft_factor_list(), store->k_factor_list(), break_spring != 0};
         bond_loop(law);
       },
-      dashpot, tally_energy && newstep, store->has_factors());
+      dashpot, tally_energy() && newstep, store->has_factors());
 }
 
 /* bond_style ice/brittle [break total|spring] [handover F] */

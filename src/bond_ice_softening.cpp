@@ -32,6 +32,9 @@ using Store = FixIceBondState;
 
 namespace {
 
+// the element's own value per bond: the largest stretch its spring has reached
+enum { U_MAX = Store::OWN };
+
 // Energy dissipated by an element whose largest stretch is u (u_t < u <= u_f): the
 // area under the loading curve up to u minus the energy the secant would give back.
 inline double damage_energy(double u, double ut, double uf, double ft)
@@ -55,6 +58,7 @@ inline double spring_force(double u, double um, double ut, double uf, double k, 
 // the ductility u_f / u_t stays the type's, so W scales as Ft^2 / k).
 template <bool DASHPOT, bool TALLY, bool FIELD> struct SofteningLaw {
   static constexpr bool VELOCITY = DASHPOT;
+  static constexpr bool CENTRAL = true;
   const BondIceSoftening::TypeCoeff *coeff;
   const double *r0;
   const unsigned char *status;
@@ -65,10 +69,12 @@ template <bool DASHPOT, bool TALLY, bool FIELD> struct SofteningLaw {
   const double *ft_factor, *k_factor;
   bigint *skipped;
 
-  ICE_LAW_INLINE double force(int n, int type, double r, double rdot, double &energy) const
+  ICE_LAW_INLINE double force(const IceLattice::BondView &bond, double &energy) const
   {
-    const auto c = IceLattice::with_factors<FIELD>(coeff[type], n, k_factor, ft_factor);
-    const double u = r - r0[n];
+    const int n = bond.n;
+    const double rdot = bond.rdot;
+    const auto c = IceLattice::with_factors<FIELD>(coeff[bond.type], n, k_factor, ft_factor);
+    const double u = bond.r - r0[n];
     if (status[n] != Store::INTACT) {
       // broken: compression only, while the atoms are closer than r0
       double f = c.k * u;
@@ -117,7 +123,7 @@ template <bool DASHPOT, bool TALLY, bool FIELD> struct SofteningLaw {
 }    // namespace
 
 BondIceSoftening::BondIceSoftening(LAMMPS *lmp) :
-    IceBondBase(lmp, "ice/softening", Store::NVALUES_SOFTENING), skipped(0), warned_skip(false)
+    IceBondBase(lmp, "ice/softening", {"u_max"}), skipped(0), warned_skip(false)
 {
   using Args = IceLattice::ArgParser;
   declare_coeffs({{"k", &k, Args::POSITIVE, false},
@@ -145,7 +151,7 @@ void BondIceSoftening::compute_bonds()
             newstep ? dt : 0.0, tally, store->ft_factor_list(), store->k_factor_list(), &skipped};
         bond_loop(law);
       },
-      dashpot, tally_energy != 0, store->has_factors());
+      dashpot, tally_energy(), store->has_factors());
   if (skipped > before && !warned_skip) {
     warned_skip = true;
     error->warning(FLERR,
@@ -208,7 +214,7 @@ double BondIceSoftening::single_force(int type, double r, double rdot, const dou
   }
   const double ut = ftb / kb;
   const double uf = ut * ductility(type);
-  const double um = s[Store::U_MAX];
+  const double um = s[U_MAX];
   const double spring = (u > ut && u >= um && u >= uf) ? 0.0 : spring_force(u, um, ut, uf, kb, ftb);
   energy = 0.5 * spring * u;
   return spring + b[type] * rdot;

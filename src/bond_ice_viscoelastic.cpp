@@ -27,14 +27,18 @@ using Store = FixIceBondState;
 
 namespace {
 
-// the values the element keeps per bond-list entry (store->values_list())
-enum { DV = Store::DELTA_V - Store::DELTA_V, DV_OLD = Store::DELTA_V_OLD - Store::DELTA_V,
-       RATE = Store::RATE_W - Store::DELTA_V, RATE_OLD = Store::RATE_W_OLD - Store::DELTA_V, NVISC = 4 };
+// the values the element keeps per bond (declared in the constructor, in this order):
+// DV the viscous elongation at the end of the last step computed, DV_OLD at its start,
+// RATE the dashpot's rate^(1/n) in it, RATE_OLD the one its solve started from, so
+// that a repeated solve of a step is bit-identical; in the stored values of a bond
+// they start at Store::OWN, in store->values_list() at 0
+enum { DV = 0, DV_OLD = 1, RATE = 2, RATE_OLD = 3, NVISC = 4 };
 
 // The force law. newstep: a new step (else the same step again, from the same start);
 // tally: a compute ice/energy wants the dissipated energy of this step.
 struct MaxwellGlenLaw {
   static constexpr bool VELOCITY = false;
+  static constexpr bool CENTRAL = true;
   const BondIceViscoelastic::TypeCoeff *coeff;
   const IceLattice::MaxwellGlen *glen;
   const double *r0;
@@ -44,10 +48,11 @@ struct MaxwellGlenLaw {
   bool newstep, tally, tally_break;
   const double *ft_factor;    // per-bond factors of Ft (fix ice/field), or nullptr
 
-  ICE_LAW_INLINE double force(int n, int type, double r, double /*rdot*/, double &energy) const
+  ICE_LAW_INLINE double force(const IceLattice::BondView &bond, double &energy) const
   {
+    const int n = bond.n, type = bond.type;
     const BondIceViscoelastic::TypeCoeff &c = coeff[type];
-    const double delta = r - r0[n];    // elongation: spring plus dashpot
+    const double delta = bond.r - r0[n];    // elongation: spring plus dashpot
     double *const h = visc + NVISC * n;
     double f;    // tension positive
     if (status[n] == Store::INTACT) {
@@ -84,7 +89,7 @@ struct MaxwellGlenLaw {
 }    // namespace
 
 BondIceViscoelastic::BondIceViscoelastic(LAMMPS *lmp) :
-    IceBondBase(lmp, "ice/viscoelastic", Store::NVALUES_VISCOELASTIC),
+    IceBondBase(lmp, "ice/viscoelastic", {"delta_v", "delta_v_old", "rate_w", "rate_w_old"}),
     tol(IceLattice::MaxwellGlen::TOL_DEFAULT)
 {
   using Args = IceLattice::ArgParser;
@@ -94,6 +99,8 @@ BondIceViscoelastic::BondIceViscoelastic(LAMMPS *lmp) :
                   {"Ft", &ft, Args::NONNEG, true}});
   check_stretch = true;    // of the spring alone: creep does not trip it
   stretch_has_creep = true;
+  // the implicit step is set up per bond type: no per-bond factor of k
+  applies_factor[Store::FACTOR_K] = false;
 }
 
 void BondIceViscoelastic::compute_bonds()
@@ -110,8 +117,8 @@ void BondIceViscoelastic::compute_bonds()
   for (int i = 1; i <= atom->nbondtypes; i++) coeffs[i] = {k[i], ft[i], 0.5 / k[i]};
 
   const MaxwellGlenLaw law{coeffs.data(), glen.data(), store->r0_list(), store->status_list(),
-                           store->values_list(), store, newstep, tally_energy && newstep,
-                           tally_energy != 0, store->ft_factor_list()};
+                           store->values_list(), store, newstep, tally_energy() && newstep,
+                           tally_energy(), store->ft_factor_list()};
   bond_loop(law);
 }
 
@@ -143,7 +150,7 @@ void BondIceViscoelastic::read_style_settings(FILE *fp)
 // the spring's force at the end of the last step, from the stored viscous elongation
 double BondIceViscoelastic::single_force(int type, double r, double /*rdot*/, const double *s, double &energy) const
 {
-  const double e = r - s[Store::R0] - s[Store::DELTA_V];    // the spring's elongation
+  const double e = r - s[Store::R0] - s[Store::OWN + DV];    // the spring's elongation
   double fs = k[type] * e;
   if (s[Store::STATUS] != Store::INTACT && e >= 0.0) fs = 0.0;    // broken: compression only
   energy = 0.5 * fs * fs / k[type];

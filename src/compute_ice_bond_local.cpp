@@ -12,10 +12,10 @@
 #include "compute_ice_bond_local.h"
 
 #include "atom.h"
+#include "bond.h"
 #include "error.h"
 #include "fix_ice_bond_state.h"
 #include "force.h"
-#include "ice_bond_base.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -57,14 +57,13 @@ ComputeIceBondLocal::~ComputeIceBondLocal()
 
 void ComputeIceBondLocal::init()
 {
-  if (!dynamic_cast<IceBondBase *>(force->bond))
-    error->all(FLERR, "Compute ice/bond/local requires an IceLattice bond style (ice/brittle, ice/softening, ice/viscoelastic)");
+  FixIceBondState::require(lmp, "Compute ice/bond/local");
 }
 
 void ComputeIceBondLocal::compute_local()
 {
   invoked_local = update->ntimestep;
-  Store *store = IceBondBase::find_store(modify);
+  Store *store = FixIceBondState::find(lmp);
   int dim = 0;
   auto *kt = static_cast<double *>(force->bond->extract("k", dim));
   auto *ftt = static_cast<double *>(force->bond->extract("Ft", dim));
@@ -91,11 +90,8 @@ void ComputeIceBondLocal::compute_local()
         }
         const int type = bond_type[i][m];
         const double *v = store ? store->find(i, jtag) : nullptr;
-        double ff = 1.0, kf = 1.0;
-        if (v && store->has_factors()) {
-          if (v[store->factor_index(Store::FACTOR_FT)] != 0.0) ff = v[store->factor_index(Store::FACTOR_FT)];
-          if (v[store->factor_index(Store::FACTOR_K)] != 0.0) kf = v[store->factor_index(Store::FACTOR_K)];
-        }
+        const double ff = v ? store->factor(v, Store::FACTOR_FT) : 1.0;
+        const double kf = v ? store->factor(v, Store::FACTOR_K) : 1.0;
         double *out = (ncol == 1) ? &vlocal[row] : alocal[row];
         for (int c = 0; c < ncol; c++) {
           double val = 0.0;

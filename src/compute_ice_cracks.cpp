@@ -17,7 +17,7 @@
 #include "error.h"
 #include "fix_ice_bond_state.h"
 #include "force.h"
-#include "ice_bond_base.h"
+#include "ice_crack.h"
 #include "update.h"
 
 #include <cmath>
@@ -40,13 +40,12 @@ ComputeIceCracks::~ComputeIceCracks()
   delete[] vector;
 }
 
-void ComputeIceCracks::init() {}
-
 void ComputeIceCracks::compute_vector()
 {
   invoked_vector = update->ntimestep;
 
-  FixIceBondState *state = IceBondBase::find_store(modify);
+  // nullptr where another bond style replaced an IceLattice one: it knows no broken bonds
+  FixIceBondState *state = FixIceBondState::find(lmp);
 
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
@@ -56,8 +55,6 @@ void ComputeIceCracks::compute_vector()
   int **bond_type = atom->bond_type;
   tagint **bond_atom = atom->bond_atom;
 
-  // another bond style (one that replaced an IceLattice style) knows no broken bonds
-  if (!dynamic_cast<IceBondBase *>(force->bond)) state = nullptr;
   double local[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -73,7 +70,7 @@ void ComputeIceCracks::compute_vector()
       const double *s = state ? state->find(i, jtag) : nullptr;
       if (s && s[FixIceBondState::STATUS] >= FixIceBondState::BROKEN) {
         local[0] += 1.0;
-        local[1] += crack_measure(domain->dimension, s[FixIceBondState::R0]);
+        local[1] += IceLattice::crack_measure(domain->dimension, s[FixIceBondState::R0]);
       } else {
         local[2] += 1.0;
       }

@@ -14,23 +14,14 @@ ComputeStyle(ice/cracks,ComputeIceCracks);
 
 #include "compute.h"
 
-#include <cmath>
-
 namespace LAMMPS_NS {
 
 class ComputeIceCracks : public Compute {
  public:
   ComputeIceCracks(class LAMMPS *, int, char **);
   ~ComputeIceCracks() override;
-  void init() override;
+  void init() override {}    // (pure virtual in Compute) nothing to set up: the store is looked up per call
   void compute_vector() override;
-
-  // crack length (2-D) or area (3-D) of one broken bond of rest length r0: the face
-  // of the dual (Voronoi) cell it cuts, r0/sqrt(3) or r0^2/(2 sqrt(2))
-  static double crack_measure(int dimension, double r0)
-  {
-    return (dimension == 3) ? r0 * r0 / (2.0 * std::sqrt(2.0)) : r0 / std::sqrt(3.0);
-  }
 };
 
 }    // namespace LAMMPS_NS

@@ -13,7 +13,6 @@
 #include "error.h"
 #include "fix_ice_bond_state.h"
 #include "force.h"
-#include "ice_bond_base.h"
 #include "ice_compat.h"
 #include "memory.h"
 #include "update.h"
@@ -48,7 +47,7 @@ void ComputeIceCracksAtom::compute_peratom()
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) nbroken[i] = 0.0;
 
-  FixIceBondState *state = IceBondBase::find_store(modify);
+  FixIceBondState *state = FixIceBondState::find(lmp);
   const int newton_bond = force->newton_bond;
   int *num_bond = atom->num_bond;
   int **bond_type = atom->bond_type;

@@ -22,7 +22,6 @@
 #include "error.h"
 #include "fix_ice_bond_state.h"
 #include "force.h"
-#include "ice_bond_base.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -45,17 +44,14 @@ ComputeIceEnergy::~ComputeIceEnergy()
 
 void ComputeIceEnergy::init()
 {
-  auto bond = dynamic_cast<IceBondBase *>(force->bond);
-  if (!bond)
-    error->all(FLERR, "Compute ice/energy requires an IceLattice bond style (ice/brittle, ice/softening, ice/viscoelastic)");
-  bond->tally_energy = 1;
+  FixIceBondState::require(lmp, "Compute ice/energy")->request_energy_tally();
 }
 
 void ComputeIceEnergy::compute_vector()
 {
   invoked_vector = update->ntimestep;
   double local[3] = {0.0, 0.0, 0.0};
-  FixIceBondState *state = IceBondBase::find_store(modify);
+  FixIceBondState *state = FixIceBondState::find(lmp);
   if (state) {
     int *mask = atom->mask;
     for (int i = 0; i < atom->nlocal; i++) {

@@ -13,6 +13,7 @@
 #include "error.h"
 #include "force.h"
 #include "ice_restart.h"
+#include "modify.h"
 #include "memory.h"
 #include "neighbor.h"
 
@@ -27,8 +28,8 @@ FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), blocks(nullptr), nmax_rows(0), maxlist(0), first_block(nullptr),
     second_block(nullptr), partner_is_ghost_copy(nullptr), r0_by_entry(nullptr),
     status_by_entry(nullptr), extra_by_entry(nullptr), ft_factor_by_entry(nullptr),
-    k_factor_by_entry(nullptr), extra_dirty(false),
-    made_before_restart_atoms(false)
+    k_factor_by_entry(nullptr), extra_dirty(false), made_before_restart_atoms(false),
+    tally_requested(false)
 {
   if (narg != 4)
     error->all(FLERR, "Illegal fix ice/bond/state command: expected 'fix {} all ice/bond/state nvalues'", ID);
@@ -38,14 +39,14 @@ FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
                "only that one), got '{}'",
                ID, id);
   nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
-  if (nvalues < NVALUES_BRITTLE)
-    error->all(FLERR, "Fix ice/bond/state: nvalues must be >= {}, got {}", NVALUES_BRITTLE, nvalues);
+  if (nvalues < OWN)
+    error->all(FLERR, "Fix ice/bond/state: nvalues must be >= {}, got {}", OWN, nvalues);
   if (atom->molecular != 1)
     error->all(FLERR, "Fix ice/bond/state requires an atom style with bonds (e.g. atom_style bond)");
 
   nstyle = nvalues;
   factors = false;
-  nextra = nstyle - NVALUES_BRITTLE;
+  nextra = nstyle - OWN;
   stride = 1 + nvalues;
   nslot = MAX(1, atom->bond_per_atom);
   width = nslot * stride + NACCUM;
@@ -69,6 +70,30 @@ FixIceBondState::~FixIceBondState()
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(blocks);
   free_lists();
+}
+
+FixIceBondState *FixIceBondState::find(LAMMPS *lmp)
+{
+  const int ifix = lmp->modify->find_fix(ID);
+  if (ifix < 0) return nullptr;
+  auto *store = static_cast<FixIceBondState *>(lmp->modify->fix[ifix]);
+  // the ID is reserved for the store (checked when it is made, and in its constructor)
+  if (strcmp(store->style, "ice/bond/state") != 0) return nullptr;
+  return (store->owner.bond && store->owner.bond == lmp->force->bond) ? store : nullptr;
+}
+
+FixIceBondState *FixIceBondState::require(LAMMPS *lmp, const char *who)
+{
+  FixIceBondState *store = find(lmp);
+  if (!store) {
+    // the IceLattice bond styles this LAMMPS knows
+    std::string names;
+    for (const auto &b : *lmp->force->bond_map)
+      if (utils::strmatch(b.first, "^ice/")) names += (names.empty() ? "" : ", ") + b.first;
+    lmp->error->all(FLERR, "{} requires an IceLattice bond style ({}), got bond_style {}", who, names,
+                    lmp->force->bond_style ? lmp->force->bond_style : "none");
+  }
+  return store;
 }
 
 void FixIceBondState::free_lists()
@@ -180,8 +205,8 @@ void FixIceBondState::sync()
   double *const sv = blocks[0];
   for (int n = 0; n < nbondlist; n++) {
     const double *e = extra_by_entry + nextra * n;
-    if (first_block[n] >= 0) std::copy(e, e + nextra, sv + first_block[n] + DELTA_V);
-    if (second_block[n] >= 0) std::copy(e, e + nextra, sv + second_block[n] + DELTA_V);
+    if (first_block[n] >= 0) std::copy(e, e + nextra, sv + first_block[n] + OWN);
+    if (second_block[n] >= 0) std::copy(e, e + nextra, sv + second_block[n] + OWN);
   }
 }
 
@@ -285,12 +310,10 @@ void FixIceBondState::map_bondlist()
     }
     r0_by_entry[n] = values[R0];
     status_by_entry[n] = (unsigned char) values[STATUS];
-    if (nextra > 0) std::copy(values + DELTA_V, values + nstyle, extra_by_entry + nextra * n);
+    if (nextra > 0) std::copy(values + OWN, values + nstyle, extra_by_entry + nextra * n);
     if (factors) {
-      // a factor not set (0) is 1
-      const double ff = values[nstyle + FACTOR_FT], kf = values[nstyle + FACTOR_K];
-      ft_factor_by_entry[n] = (ff != 0.0) ? ff : 1.0;
-      k_factor_by_entry[n] = (kf != 0.0) ? kf : 1.0;
+      ft_factor_by_entry[n] = factor(values, FACTOR_FT);
+      k_factor_by_entry[n] = factor(values, FACTOR_K);
     }
   }
 }
@@ -350,15 +373,15 @@ int FixIceBondState::unpack_exchange(int nlocal, double *buf)
   return width;
 }
 
-// record: [0] its length, [1] -stride (negative: this layout), [2] slots, [3] values
-// of the bond style per bond, [4] 1 with the two factors after them, then the row
+// record: [0] its length, [1] stride, [2] slots, [3] values of the bond style per
+// bond, [4] 1 with the two factors after them, then the row
 static constexpr int RESTART_HEADER = 5;
 
 int FixIceBondState::pack_restart(int i, double *buf)
 {
   sync();
   buf[0] = width + RESTART_HEADER;
-  buf[1] = -stride;
+  buf[1] = stride;
   buf[2] = nslot;
   buf[3] = nstyle;
   buf[4] = factors ? 1.0 : 0.0;
@@ -372,15 +395,12 @@ void FixIceBondState::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const double *rec = &extra[nlocal][m];
-  // a record of the older layout (header of 3, no factors) has a positive stride
-  const bool layout5 = rec[1] < 0.0;
-  const int header = layout5 ? RESTART_HEADER : 3;
-  const int oldstride = MAX(1, static_cast<int>(std::fabs(rec[1])));
+  const int oldstride = static_cast<int>(rec[1]);
   const int oldnslot = static_cast<int>(rec[2]);
-  const int oldnstyle = layout5 ? static_cast<int>(rec[3]) : oldstride - 1;
-  const bool oldfactors = layout5 && rec[4] != 0.0;
+  const int oldnstyle = static_cast<int>(rec[3]);
+  const bool oldfactors = rec[4] != 0.0;
   if (oldfactors && !factors) enable_factors();
-  const double *buf = rec + header;
+  const double *buf = rec + RESTART_HEADER;
   std::fill(blocks[nlocal], blocks[nlocal] + width, 0.0);
   // slot by slot, so that a restart written with other values per bond still reads:
   // the partner tag and the style's values, then the factors
@@ -391,7 +411,7 @@ void FixIceBondState::unpack_restart(int nlocal, int nth)
     if (oldfactors)
       for (int k = 0; k < 2; k++) to[1 + nstyle + k] = from[1 + oldnstyle + k];
   }
-  const int oldnaccum = static_cast<int>(rec[0]) - header - oldnslot * oldstride;
+  const int oldnaccum = static_cast<int>(rec[0]) - RESTART_HEADER - oldnslot * oldstride;
   for (int k = 0; k < MIN(NACCUM, oldnaccum); k++) blocks[nlocal][nslot * stride + k] = buf[oldnslot * oldstride + k];
 }
 

@@ -14,6 +14,7 @@ FixStyle(ice/bond/state,FixIceBondState);
 
 #include "fix.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -35,14 +36,9 @@ namespace LAMMPS_NS {
 // gets its current length as rest length.
 class FixIceBondState : public Fix {
  public:
-  // value indices: rest length, status, then ice/viscoelastic's values (DELTA_V: the
-  // viscous elongation at the end of the last step computed, DELTA_V_OLD: at its
-  // start, RATE_W: the dashpot's rate^(1/n) in it, RATE_W_OLD: the one its solve
-  // started from, so that a repeated solve of a step is bit-identical), or
-  // ice/softening's one value (U_MAX: the largest stretch the spring has reached)
-  enum { R0 = 0, STATUS = 1, DELTA_V = 2, DELTA_V_OLD = 3, RATE_W = 4, RATE_W_OLD = 5 };
-  enum { U_MAX = 2 };
-  static constexpr int NVALUES_BRITTLE = 2, NVALUES_SOFTENING = 3, NVALUES_VISCOELASTIC = 6;
+  // the values every bond keeps: rest length and status; a bond style's own values
+  // (declared by the style, IceBondBase's constructor) follow from OWN on
+  enum { R0 = 0, STATUS = 1, OWN = 2 };
   // per-atom accumulators: energy dissipated by dashpots (and by broken elements
   // letting go) and released by breaking; bonds of the atom removed at the hand-over
   // to contacts (count) and their crack length (2-D) or area (3-D), half of each
@@ -51,6 +47,33 @@ class FixIceBondState : public Fix {
   // STATUS values; REMOVED: a broken bond handed over to pair ice/contact
   enum { UNSET = 0, INTACT = 1, BROKEN = 2, REMOVED = 3 };
   static constexpr const char *ID = "ICE_BOND_STATE";
+
+  // The store of this LAMMPS instance while an IceLattice bond style is the bond
+  // style (it made the store and owns it), else nullptr. require(): the same, or an
+  // error naming `who` (the command that needs an IceLattice bond style)
+  static FixIceBondState *find(class LAMMPS *lmp);
+  static FixIceBondState *require(class LAMMPS *lmp, const char *who);
+
+  // What the owning bond style declares: its name (for messages), the names of its
+  // own values per bond, and the per-bond factors (fix ice/field) its law applies
+  struct Owner {
+    class Bond *bond = nullptr;
+    const char *style = "";
+    std::vector<std::string> values;
+    bool factor[2] = {false, false};    // FACTOR_FT, FACTOR_K
+  };
+  void set_owner(const Owner &o) { owner = o; }
+  void release_owner(class Bond *bond)
+  {
+    if (owner.bond == bond) owner.bond = nullptr;
+  }
+  const Owner &owned_by() const { return owner; }
+  const char *made_by() const { return made_by_style.c_str(); }    // the style that made it
+  void set_made_by(const char *style) { made_by_style = style; }
+
+  // dissipated energy is tallied by the bond style only while a compute asks for it
+  void request_energy_tally() { tally_requested = true; }
+  bool energy_tally_requested() const { return tally_requested; }
 
   FixIceBondState(class LAMMPS *, int, char **);
   ~FixIceBondState() override;
@@ -81,11 +104,15 @@ class FixIceBondState : public Fix {
   int values_per_bond() const { return nstyle; }
 
   // per-bond factors of the strength Ft and of the spring constant k (fix ice/field):
-  // two more values per bond after the style's own, made on request; 0 (unset) reads 1
+  // two more values per bond after the style's own, made on request
   void enable_factors();
   bool has_factors() const { return factors; }
   int factor_index(int which) const { return nstyle + which; }    // which: FACTOR_FT, FACTOR_K
   enum { FACTOR_FT = 0, FACTOR_K = 1 };
+  // factor `which` of the bond with stored values v: 1 without factors or where the
+  // field has not reached the bond (a stored 0)
+  double factor(const double *v, int which) const { return factors ? factor_of(v[factor_index(which)]) : 1.0; }
+  static double factor_of(double stored) { return (stored != 0.0) ? stored : 1.0; }
   // per bond-list entry (nullptr without factors)
   const double *ft_factor_list() const { return ft_factor_by_entry; }
   const double *k_factor_list() const { return k_factor_by_entry; }
@@ -97,13 +124,11 @@ class FixIceBondState : public Fix {
   // per bond-list entry n, in bond-list order (hoist the pointers out of loops)
   const double *r0_list() const { return r0_by_entry; }
   const unsigned char *status_list() const { return status_by_entry; }
-  // the style's own values (from DELTA_V on), NEXTRA per entry; the caller writes them
+  // the style's own values (from OWN on), extra_per_bond() per entry; a force loop
+  // that changed them says so with values_changed(), so that they go back to the blocks
   int extra_per_bond() const { return nextra; }
-  double *values_list()
-  {
-    extra_dirty = true;
-    return extra_by_entry;
-  }
+  double *values_list() const { return extra_by_entry; }
+  void values_changed() { extra_dirty = true; }
 
   // value k of bond-list entry n, in every local copy
   void set(int n, int k, double value)
@@ -112,7 +137,7 @@ class FixIceBondState : public Fix {
     if (second_block[n] >= 0) blocks[0][second_block[n] + k] = value;
     if (k == R0) r0_by_entry[n] = value;
     if (k == STATUS) status_by_entry[n] = (unsigned char) value;
-    if (k >= DELTA_V && k < nstyle && extra_by_entry) extra_by_entry[nextra * n + k - DELTA_V] = value;
+    if (k >= OWN && k < nstyle && extra_by_entry) extra_by_entry[nextra * n + k - OWN] = value;
     if (factors && k >= nstyle) (k == nstyle ? ft_factor_by_entry : k_factor_by_entry)[n] = value;
   }
   // add to accumulator `which` of the local atoms of bond-list entry n: half to each
@@ -164,6 +189,9 @@ class FixIceBondState : public Fix {
   bool extra_dirty;    // extra_by_entry holds values the blocks do not have yet
   bool made_before_restart_atoms;
   double departed_sums[NACCUM];
+  Owner owner;
+  std::string made_by_style;
+  bool tally_requested;
 
   int attach(int i, int m, tagint jtag);
   void relayout(int want_slots, int want_values);    // keeps what the blocks hold

@@ -22,7 +22,6 @@
 #include "atom.h"
 #include "atom_vec.h"
 #include "comm.h"
-#include "compute_ice_cracks.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_ice_bond_state.h"
@@ -30,8 +29,9 @@
 #include "fix_ice_indenter.h"
 #include "force.h"
 #include "ice_args.h"
-#include "ice_bond_base.h"
+#include "ice_bond_lists.h"
 #include "ice_compat.h"
+#include "ice_crack.h"
 #include "ice_restart.h"
 #include "memory.h"
 #include "modify.h"
@@ -102,10 +102,7 @@ void FixIceClear::init()
   if (!indenter)
     error->all(FLERR, "Fix ice/clear: fix {} is a {}, not an ice/indenter", indenter_id,
                modify->fix[ifix]->style);
-  if (!dynamic_cast<IceBondBase *>(force->bond))
-    error->all(FLERR, "Fix ice/clear requires an IceLattice bond style (ice/brittle, ice/softening, ice/viscoelastic)");
-  store = IceBondBase::find_store(modify);
-  if (!store) error->all(FLERR, "Fix ice/clear: the per-bond state {} does not exist", FixIceBondState::ID);
+  store = FixIceBondState::require(lmp, "Fix ice/clear");
   // the contact history moves its pairs at the reneighbouring from the neighbour list
   // of the last step: it must do so before nodes are deleted
   const int me = modify->find_fix(id);
@@ -204,7 +201,7 @@ void FixIceClear::pre_exchange()
   marked = false;
   // bonds handed over to contacts go first (they look up their partners as ghosts)
   const int ih = modify->find_fix(FixIceHandover::ID);
-  if (ih >= 0) dynamic_cast<FixIceHandover *>(modify->fix[ih])->remove_marked();
+  if (ih >= 0) static_cast<FixIceHandover *>(modify->fix[ih])->remove_marked();
   store->sync();
 
   const int nlocal = atom->nlocal;
@@ -230,7 +227,6 @@ void FixIceClear::pre_exchange()
   const int dim = domain->dimension;
   int *num_bond = atom->num_bond;
   tagint **bond_atom = atom->bond_atom;
-  int **bond_type = atom->bond_type;
   for (int i = 0; i < nlocal; i++) {
     const bool gone = flag[i] == 1.0;
     double *acc = store->accumulators(i);
@@ -239,13 +235,9 @@ void FixIceClear::pre_exchange()
       const double *val = store->find(i, bond_atom[i][m]);
       const double r0 = val ? val[FixIceBondState::R0] : 0.0;
       acc[FixIceBondState::N_REMOVED] += 2.0 * share;
-      acc[FixIceBondState::L_REMOVED] += share * ComputeIceCracks::crack_measure(dim, r0);
+      acc[FixIceBondState::L_REMOVED] += share * IceLattice::crack_measure(dim, r0);
       if (gone) continue;    // the node's own lists go with it
-      store->erase(i, bond_atom[i][m]);
-      const int last = num_bond[i] - 1;
-      bond_atom[i][m] = bond_atom[i][last];
-      bond_type[i][m] = bond_type[i][last];
-      num_bond[i]--;
+      IceLattice::remove_bond(atom, store, i, bond_atom[i][m]);
       m--;
     }
     if (gone) {
@@ -253,18 +245,7 @@ void FixIceClear::pre_exchange()
       continue;
     }
     // the special lists: the partners that leave are no longer 1-2, 1-3 or 1-4 neighbours
-    tagint *sp = atom->special[i];
-    int *ns = atom->nspecial[i];
-    int k = 0, kept = 0, n12 = 0, n13 = 0;
-    for (; k < ns[2]; k++) {
-      if (leaves(sp[k])) continue;
-      sp[kept++] = sp[k];
-      if (k < ns[0]) n12++;
-      if (k < ns[1]) n13++;
-    }
-    ns[0] = n12;
-    ns[1] = n13;
-    ns[2] = kept;
+    IceLattice::remove_special(atom, i, leaves);
   }
 
   // the nodes leave (from the end, so that the atom copied into a slot is one kept)

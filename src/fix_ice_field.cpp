@@ -22,7 +22,6 @@
 #include "force.h"
 #include "group.h"
 #include "ice_args.h"
-#include "ice_bond_base.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "update.h"
@@ -115,20 +114,16 @@ int FixIceField::setmask()
 
 void FixIceField::init()
 {
-  auto bond = dynamic_cast<IceBondBase *>(force->bond);
-  if (!bond)
-    error->all(FLERR, "Fix ice/field requires an IceLattice bond style (ice/brittle, ice/softening, ice/viscoelastic)");
-  if (which == Store::FACTOR_K && strcmp(force->bond_style, "ice/viscoelastic") == 0)
-    error->all(FLERR, "Fix ice/field: property k needs bond_style ice/brittle or ice/softening (the visco-elastic "
-                      "element's implicit step is set up per bond type)");
+  Store *store = Store::require(lmp, "Fix ice/field");
+  if (!store->owned_by().factor[which])
+    error->all(FLERR, "Fix ice/field: bond style {} takes no per-bond factor of {}", store->owned_by().style,
+               which == Store::FACTOR_FT ? "ft" : "k");
   for (int k = 0; k < modify->nfix; k++) {
     auto other = dynamic_cast<FixIceField *>(modify->fix[k]);
     if (other && other != this && other->which == which)
       error->all(FLERR, "Fix ice/field: fixes {} and {} both set property {}", other->id, id,
                  which == Store::FACTOR_FT ? "ft" : "k");
   }
-  Store *store = IceBondBase::find_store(modify);
-  if (!store) error->all(FLERR, "Fix ice/field: the per-bond state {} does not exist", Store::ID);
   if (modify->find_fix(Store::ID) > modify->find_fix(id))
     error->all(FLERR, "Fix ice/field: define it after the bond_style command (the per-bond state must come first)");
   store->enable_factors();
@@ -144,7 +139,7 @@ void FixIceField::setup_post_neighbor()
 
 void FixIceField::assign()
 {
-  Store *store = IceBondBase::find_store(modify);
+  Store *store = FixIceBondState::find(lmp);
   const int idx = store->factor_index(which);
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
@@ -239,7 +234,7 @@ void FixIceField::assign()
 
 void FixIceField::take_stats()
 {
-  Store *store = IceBondBase::find_store(modify);
+  Store *store = FixIceBondState::find(lmp);
   const int idx = store->factor_index(which);
   tagint *tag = atom->tag;
   int *num_bond = atom->num_bond;

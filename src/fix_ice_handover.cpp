@@ -12,11 +12,12 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "compute_ice_cracks.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "ice_bond_lists.h"
 #include "ice_compat.h"
+#include "ice_crack.h"
 
 #include <algorithm>
 #include <cstring>
@@ -174,43 +175,11 @@ void FixIceHandover::unpack_reverse_comm(int n, int *list, double *buf)
 // 1-2 special list; the crack it leaves is counted once per atom
 int FixIceHandover::remove_end(int i, tagint partner, double r0)
 {
-  const int dropped = drop_bond(i, partner) ? 1 : 0;
-  store->erase(i, partner);
-  if (drop_special(i, partner)) {
+  const int dropped = IceLattice::remove_bond(atom, store, i, partner) ? 1 : 0;
+  if (IceLattice::remove_special(atom, i, [partner](tagint t) { return t == partner; }) > 0) {
     double *acc = store->accumulators(i);
     acc[FixIceBondState::N_REMOVED] += 1.0;
-    acc[FixIceBondState::L_REMOVED] += 0.5 * ComputeIceCracks::crack_measure(domain->dimension, r0);
+    acc[FixIceBondState::L_REMOVED] += 0.5 * IceLattice::crack_measure(domain->dimension, r0);
   }
   return dropped;
-}
-
-bool FixIceHandover::drop_bond(int i, tagint partner)
-{
-  int *num_bond = atom->num_bond;
-  tagint **bond_atom = atom->bond_atom;
-  int **bond_type = atom->bond_type;
-  for (int m = 0; m < num_bond[i]; m++)
-    if (bond_atom[i][m] == partner) {
-      const int last = num_bond[i] - 1;
-      bond_atom[i][m] = bond_atom[i][last];
-      bond_type[i][m] = bond_type[i][last];
-      num_bond[i]--;
-      return true;
-    }
-  return false;
-}
-
-bool FixIceHandover::drop_special(int i, tagint partner)
-{
-  tagint *sp = atom->special[i];
-  int *ns = atom->nspecial[i];
-  for (int k = 0; k < ns[0]; k++)
-    if (sp[k] == partner) {
-      for (int q = k; q < ns[2] - 1; q++) sp[q] = sp[q + 1];
-      ns[0]--;
-      ns[1]--;
-      ns[2]--;
-      return true;
-    }
-  return false;
 }

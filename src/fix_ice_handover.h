@@ -79,8 +79,6 @@ class FixIceHandover : public Fix {
 
   void post_request(int i, tagint partner, double r0);
   int remove_end(int i, tagint partner, double r0);
-  bool drop_bond(int i, tagint partner);
-  bool drop_special(int i, tagint partner);
 };
 
 }    // namespace LAMMPS_NS

@@ -29,8 +29,9 @@ static constexpr double BLOWUP = 10.0, BLOWUP_ABS = 1e-6;
 // ... or part faster than BLOWUP_SPEED r0 sqrt(k/m) (1000 x the element's speed scale)
 static constexpr double BLOWUP_SPEED = 1000.0;
 
-IceBondBase::IceBondBase(LAMMPS *lmp, const char *style, int nvalues) :
-    Bond(lmp), tally_energy(0), style_name(style), nvalues_needed(nvalues), store(nullptr),
+IceBondBase::IceBondBase(LAMMPS *lmp, const char *style, const std::vector<std::string> &own) :
+    Bond(lmp), style_name(style), own_values(own), nvalues_needed(FixIceBondState::OWN + (int) own.size()),
+    store(nullptr),
     handover(nullptr), check_stretch(false), needs_ghost_velocity(false), laststep(-1),
     lastdt(0.0), handover_factor(FixIceHandover::FACTOR_DEFAULT)
 {
@@ -42,31 +43,34 @@ IceBondBase::IceBondBase(LAMMPS *lmp, const char *style, int nvalues) :
 }
 
 // the store of this input, made if there is none; a later bond style of the same
-// input keeps it, and its damage
+// input keeps it, and its damage. The style owns it: it declares its values and factors
 void IceBondBase::make_store()
 {
-  store = find_store(modify);
-  if (!store && modify->find_fix(FixIceBondState::ID) >= 0)
+  const int ifix = modify->find_fix(FixIceBondState::ID);
+  if (ifix >= 0 && strcmp(modify->fix[ifix]->style, "ice/bond/state") != 0)
     error->all(FLERR, "Bond style {}: fix ID {} is reserved for the IceLattice per-bond store",
                style_name, FixIceBondState::ID);
-  if (!store)
-    store = dynamic_cast<FixIceBondState *>(
+  if (ifix >= 0) {
+    store = static_cast<FixIceBondState *>(modify->fix[ifix]);
+  } else {
+    store = static_cast<FixIceBondState *>(
         modify->add_fix(fmt::format("{} all ice/bond/state {}", FixIceBondState::ID, nvalues_needed)));
+    store->set_made_by(style_name);
+  }
+  FixIceBondState::Owner o;
+  o.bond = this;
+  o.style = style_name;
+  o.values = own_values;
+  o.factor[FixIceBondState::FACTOR_FT] = applies_factor[FixIceBondState::FACTOR_FT];
+  o.factor[FixIceBondState::FACTOR_K] = applies_factor[FixIceBondState::FACTOR_K];
+  store->set_owner(o);
 }
 
 IceBondBase::~IceBondBase()
 {
+  if (store && modify->find_fix(FixIceBondState::ID) >= 0) store->release_owner(this);
   if (allocated) memory->destroy(setflag);
   for (double *a : coeff_arrays) memory->destroy(a);
-}
-
-// the bond style whose per-bond store has n values
-const char *IceBondBase::style_keeping(int n)
-{
-  if (n == FixIceBondState::NVALUES_BRITTLE) return "ice/brittle";
-  if (n == FixIceBondState::NVALUES_SOFTENING) return "ice/softening";
-  if (n == FixIceBondState::NVALUES_VISCOELASTIC) return "ice/viscoelastic";
-  return "another bond style";
 }
 
 /* bond_style ice/... [handover F] [keywords of the style] */
@@ -108,12 +112,6 @@ void IceBondBase::read_restart_settings(FILE *fp)
   if (store) store->mark_made_before_restart_atoms();
 }
 
-FixIceBondState *IceBondBase::find_store(Modify *modify)
-{
-  const int ifix = modify->find_fix(FixIceBondState::ID);
-  return (ifix >= 0) ? dynamic_cast<FixIceBondState *>(modify->fix[ifix]) : nullptr;
-}
-
 double IceBondBase::step_dt(bool &newstep)
 {
   // the setup of a run repeats the last step computed, whatever its step number
@@ -142,29 +140,56 @@ void IceBondBase::read_step(FILE *fp)
 
 void IceBondBase::init_style()
 {
+  check_atom_style();
+  check_not_hybrid();
+  check_ghost_velocity();
+  Pair *contact = find_contacts();
+  ignore_lost_broken_bonds(contact);
+  report_time_step();
+  refuse_minimize_with_breaking();
+  take_store();
+  connect_handover(contact);
+}
+
+void IceBondBase::check_atom_style()
+{
   if (atom->molecular != 1)
     error->all(FLERR, "Bond style {} requires an atom style with bonds (e.g. atom_style bond)",
                style_name);
-  // the store is indexed by the whole bond list; bond_style hybrid hands each
-  // sub-style a list of its own
+}
+
+// the store is indexed by the whole bond list; bond_style hybrid hands each sub-style
+// a list of its own
+void IceBondBase::check_not_hybrid()
+{
   if (utils::strmatch(force->bond_style, "^hybrid"))
     error->all(FLERR,
                "Bond style {} cannot be a sub-style of bond_style hybrid: use it for all bond "
                "types (types differ by their coefficients)",
                style_name);
+}
+
+void IceBondBase::check_ghost_velocity()
+{
   if (needs_ghost_velocity && !comm->ghost_velocity)
     error->all(FLERR,
                "Bond style {} with a dashpot (b > 0) needs the velocities of ghost atoms: "
                "add 'comm_modify vel yes' to the input",
                style_name);
+}
 
-  // Without contacts, a broken bond stays in the bond lists (it carries compression
-  // if its atoms meet again), also when its atoms drift apart beyond the ghost-atom
-  // cutoff: such a bond carries no force, so LAMMPS may drop it from the bond list
-  // of a step instead of stopping with "Bond atoms missing". With pair ice/contact,
-  // such bonds are handed over before they get that far, so a missing bond atom
-  // stays an error.
-  Pair *contact = force->pair ? force->pair_match("ice/contact", 0) : nullptr;
+Pair *IceBondBase::find_contacts()
+{
+  return force->pair ? force->pair_match("ice/contact", 0) : nullptr;
+}
+
+// Without contacts, a broken bond stays in the bond lists (it carries compression if
+// its atoms meet again), also when its atoms drift apart beyond the ghost-atom
+// cutoff: such a bond carries no force, so LAMMPS may drop it from the bond list of a
+// step instead of stopping with "Bond atoms missing". With pair ice/contact, such
+// bonds are handed over before they get that far, so a missing bond atom stays an error.
+void IceBondBase::ignore_lost_broken_bonds(Pair *contact)
+{
   if (!contact && output->thermo && output->thermo->lostbond == Thermo::ERROR) {
     output->thermo->lostbond = Thermo::IGNORE;
     if (comm->me == 0)
@@ -172,64 +197,69 @@ void IceBondBase::init_style()
                           "whose atoms drift beyond the ghost cutoff carry no force\n",
                      style_name);
   }
+}
 
-  report_time_step();
+// minimization: its line searches take trial steps, and a bond broken in one stays
+// broken; refuse it where bonds can break
+void IceBondBase::refuse_minimize_with_breaking()
+{
+  if (update->whichflag != 2) return;
+  int dim = 0;
+  auto *ft = static_cast<double *>(extract("Ft", dim));
+  for (int t = 1; ft && t <= atom->nbondtypes; t++)
+    if (std::isfinite(ft[t]))
+      error->all(FLERR,
+                 "Bond style {}: minimize with breakable bonds (bond type {} has Ft = {}) is not "
+                 "supported: the line search's trial steps would break bonds for good. Minimize "
+                 "with Ft inf, or relax with damped dynamics (run with fix viscous)",
+                 style_name, t, ft[t]);
+}
 
-  // minimization: its line searches take trial steps, and a bond broken in one stays
-  // broken; refuse it where bonds can break
-  if (update->whichflag == 2) {
-    int dim = 0;
-    auto *ft = static_cast<double *>(extract("Ft", dim));
-    for (int t = 1; ft && t <= atom->nbondtypes; t++)
-      if (std::isfinite(ft[t]))
-        error->all(FLERR,
-                   "Bond style {}: minimize with breakable bonds (bond type {} has Ft = {}) is not "
-                   "supported: the line search's trial steps would break bonds for good. Minimize "
-                   "with Ft inf, or relax with damped dynamics (run with fix viscous)",
-                   style_name, t, ft[t]);
-  }
-
-  // the store: made again after read_restart (it then reads the atoms' values); if
-  // another command deleted it (unfix), the damage and rest lengths it held are gone
-  FixIceBondState *found = find_store(modify);
-  if (store && !found && initialized)
+// the store: made again after read_restart (it then reads the atoms' values); if
+// another command deleted it (unfix), the damage and rest lengths it held are gone
+void IceBondBase::take_store()
+{
+  const int ifix = modify->find_fix(FixIceBondState::ID);
+  if (store && ifix < 0 && initialized)
     error->all(FLERR,
                "Bond style {}: its per-bond state (fix {}) was deleted, and with it the bonds' "
                "rest lengths and damage: do not unfix {} (write a restart file to keep the state)",
                style_name, FixIceBondState::ID, FixIceBondState::ID);
-  store = found;
+  store = (ifix >= 0) ? static_cast<FixIceBondState *>(modify->fix[ifix]) : nullptr;
   const bool restarted = store && store->awaits_restart_atoms();
-  if (restarted)
+  if (restarted) {
+    const std::string made_by = store->made_by();
     modify->add_fix(fmt::format("{} all ice/bond/state {}", FixIceBondState::ID,
                                 MAX(store->values_per_bond(), nvalues_needed)));
+    store = static_cast<FixIceBondState *>(modify->fix[modify->find_fix(FixIceBondState::ID)]);
+    store->set_made_by(made_by.c_str());
+  }
   make_store();
+  // a store made by an earlier bond style of this input keeps that style's values:
   // (checked at the first init of this style only: a restart of the other style read
   // in a new input may continue with this one)
-  if (!restarted && !initialized && store->values_per_bond() > nvalues_needed)
+  const int have = store->values_per_bond();
+  if ((!restarted && !initialized && have > nvalues_needed) || have < nvalues_needed)
     error->all(FLERR,
                "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
                "created with {} by an earlier bond style of this input: switching from {} to {} "
                "between runs is not supported (it would drop the history of creep or damage; "
                "write a restart file and read it in a new input)",
-               style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond(),
-               style_keeping(store->values_per_bond()), style_name);
-  if (store->values_per_bond() < nvalues_needed)
-    error->all(FLERR,
-               "Bond style {} needs {} values per bond, but the per-bond state (fix {}) was "
-               "created with {} by an earlier bond style of this input: switching from {} to {} "
-               "between runs is not supported (write a restart file and read it in a new input)",
-               style_name, nvalues_needed, FixIceBondState::ID, store->values_per_bond(),
-               style_keeping(store->values_per_bond()), style_name);
+               style_name, nvalues_needed, FixIceBondState::ID, have, store->made_by(), style_name);
   initialized = true;
+}
 
-  // with contacts between fragments, broken bonds whose atoms separate are handed over
+// with contacts between fragments, broken bonds whose atoms separate are handed over
+void IceBondBase::connect_handover(Pair *contact)
+{
   const int ihandover = modify->find_fix(FixIceHandover::ID);
   if (contact) {
     if (ihandover < 0) modify->add_fix(fmt::format("{} all ice/handover", FixIceHandover::ID));
-    handover = dynamic_cast<FixIceHandover *>(modify->fix[modify->find_fix(FixIceHandover::ID)]);
-    if (!handover)
+    Fix *fix = modify->fix[modify->find_fix(FixIceHandover::ID)];
+    if (strcmp(fix->style, "ice/handover") != 0)
       error->all(FLERR, "Bond style {}: fix ID {} is reserved for the hand-over to contacts", style_name,
                  FixIceHandover::ID);
+    handover = static_cast<FixIceHandover *>(fix);
     handover->configure(store, handover_factor, force->pair->cutsq);
   } else {
     if (ihandover >= 0) modify->delete_fix(FixIceHandover::ID);
@@ -389,13 +419,6 @@ double IceBondBase::single(int type, double rsq, int i, int j, double &fforce)
   return energy;
 }
 
-double IceBondBase::bond_factor(const double *values, int which) const
-{
-  if (!store->has_factors()) return 1.0;
-  const double f = values[store->factor_index(which)];
-  return (f != 0.0) ? f : 1.0;    // 0: a bond the field has not reached
-}
-
 void IceBondBase::check_type_range(const char *typestr, int &ilo, int &ihi)
 {
   const std::string t(typestr);
@@ -412,6 +435,33 @@ void IceBondBase::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (neighbor->nbondlist > 0) compute_bonds();
+}
+
+void IceBondBase::ev_tally_vector(int i1, int i2, int nlocal, int newton_bond, double ebond,
+                                  const double *f1, const double *del)
+{
+  // as ev_tally(): the whole bond on a rank that owns both atoms (or with newton_bond),
+  // half of it on each rank that owns one
+  const double share = (newton_bond || (i1 < nlocal && i2 < nlocal)) ? 1.0 : 0.5;
+  const bool on1 = newton_bond || i1 < nlocal, on2 = newton_bond || i2 < nlocal;
+  if (eflag_either) {
+    if (eflag_global) energy += (on1 && on2 ? 1.0 : (on1 || on2) ? 0.5 : 0.0) * ebond;
+    if (eflag_atom) {
+      if (on1) eatom[i1] += 0.5 * ebond;
+      if (on2) eatom[i2] += 0.5 * ebond;
+    }
+  }
+  if (vflag_either) {
+    const double v[6] = {del[0] * f1[0], del[1] * f1[1], del[2] * f1[2],
+                         del[0] * f1[1], del[0] * f1[2], del[1] * f1[2]};
+    if (vflag_global)
+      for (int k = 0; k < 6; k++) virial[k] += share * v[k];
+    if (vflag_atom)
+      for (int k = 0; k < 6; k++) {
+        if (on1) vatom[i1][k] += 0.5 * v[k];
+        if (on2) vatom[i2][k] += 0.5 * v[k];
+      }
+  }
 }
 
 bool IceBondBase::any_positive(const double *column) const

@@ -15,6 +15,7 @@
 #include "neighbor.h"
 
 #include <cmath>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -41,6 +42,17 @@ template <class F, class... Flags> void with_flags(F &&f, bool first, Flags... r
   else with_flags([&](auto... b) { f(std::false_type{}, b...); }, rest...);
 }
 
+// What a force law sees of one bond-list entry n (bond type `type`, atoms i1 and i2):
+// the bond vector del = x1 - x2, its length r and 1/r (0 for coincident atoms), and,
+// for a law with VELOCITY, dr/dt and the atoms' velocities
+struct BondView {
+  int n, type, i1, i2;
+  double del[3];
+  double r, rinv;
+  double rdot;              // (x1 - x2).(v1 - v2) / r; VELOCITY laws only
+  const double *v1, *v2;    // VELOCITY laws only
+};
+
 // a bond type's constants c (with members k and ft) times the bond's factors of k and
 // Ft from fix ice/field, where there is one (FIELD)
 template <bool FIELD, class Coeff>
@@ -58,17 +70,22 @@ namespace LAMMPS_NS {
 
 // What the IceLattice bond styles share: the bond loop, the per-bond store, the
 // hand-over to contacts, the checks of each neighbour-list build, the critical time
-// step, the bond_style keywords, and the per-type coefficients (bond_coeff, restart,
-// data file, extract()) as the style declares them. A bond style adds its force law:
-// a class with
-//   static constexpr bool VELOCITY;    // the law needs dr/dt
-//   double force(int n, int type, double r, double rdot, double &energy) const;
-// returning the force of bond-list entry n at length r (tension positive) and the
-// energy stored in it, breaking the bond (store->set(n, STATUS, BROKEN)) by its rule;
-// and calls bond_loop(law) from compute_bonds().
+// step, the bond_style keywords, the per-type coefficients (bond_coeff, restart, data
+// file, extract()) and the per-bond values, both as the style declares them. A bond
+// style adds its force law, a class with
+//   static constexpr bool VELOCITY;    // the law needs dr/dt and the velocities
+//   static constexpr bool CENTRAL;     // a force along the bond, or a force vector
+//   // CENTRAL: the force along the bond (tension positive)
+//   double force(const IceLattice::BondView &b, double &energy) const;
+//   // not CENTRAL: the force on atom i1 (the force on i2 is its opposite)
+//   void force(const IceLattice::BondView &b, double f1[3], double &energy) const;
+// giving the energy stored in the bond and breaking it (store->set(n, STATUS,
+// BROKEN)) by its rule; and calls bond_loop(law) from compute_bonds().
 class IceBondBase : public Bond {
  public:
-  IceBondBase(class LAMMPS *, const char *style, int nvalues);
+  // own_values: the names of the values the style keeps per bond (after R0 and STATUS,
+  // from FixIceBondState::OWN on, in this order)
+  IceBondBase(class LAMMPS *, const char *style, const std::vector<std::string> &own_values = {});
   ~IceBondBase() override;
   void init_style() override;
   void settings(int, char **) override;
@@ -84,14 +101,16 @@ class IceBondBase : public Bond {
   void *extract(const char *, int &) override;
   double equilibrium_distance(int) override { return 0.0; }
 
-  // the per-bond store of this LAMMPS instance, or nullptr
-  static FixIceBondState *find_store(class Modify *modify);
-  int tally_energy;    // 1: tally dissipated energy (set by compute ice/energy)
 
  protected:
   const char *style_name;    // for messages
+  std::vector<std::string> own_values;    // the style's values per bond
   int nvalues_needed;        // values per bond this style keeps in the store
+  // the per-bond factors of fix ice/field that the style's law applies (FACTOR_FT,
+  // FACTOR_K), set by the style's constructor
+  bool applies_factor[2] = {true, true};
   FixIceBondState *store;
+  bool tally_energy() const { return store->energy_tally_requested(); }
   FixIceHandover *handover;    // while a pair ice/contact exists, else nullptr
   // an intact element stretched or compressed by more than 10 r0 means the run blew
   // up (set by ice/brittle; a visco-elastic element may creep that far)
@@ -147,14 +166,26 @@ class IceBondBase : public Bond {
   // at length r, opening at dr/dt = rdot, with the stored values s; never changes them
   virtual double single_force(int type, double r, double rdot, const double *s, double &energy) const = 0;
   // the bond's factor of Ft or k (FACTOR_FT, FACTOR_K; fix ice/field), 1 without one
-  double bond_factor(const double *values, int which) const;
+  double bond_factor(const double *values, int which) const { return store->factor(values, which); }
   void make_store();
-  static const char *style_keeping(int nvalues);    // the style whose store has nvalues
   void check_bonds();    // at each neighbour-list build
   void report_time_step();
   void check_type_range(const char *typestr, int &ilo, int &ihi);
+  // energy and virial of a force vector f1 on atom i1 (-f1 on i2), del = x1 - x2
+  void ev_tally_vector(int i1, int i2, int nlocal, int newton_bond, double ebond, const double *f1,
+                       const double *del);
 
  private:
+  // the checks of init_style(), in its order
+  void check_atom_style();
+  void check_not_hybrid();
+  void check_ghost_velocity();
+  Pair *find_contacts();
+  void ignore_lost_broken_bonds(Pair *contact);
+  void refuse_minimize_with_breaking();
+  void take_store();
+  void connect_handover(Pair *contact);
+
   std::vector<CoeffSpec> coeff_specs;
   std::vector<double *> coeff_arrays;    // owned here; the style's members point at them
   void allocate();
@@ -173,6 +204,8 @@ template <class Law> void IceBondBase::bond_loop(const Law &law)
         bond_loop_for<Law, decltype(ev)::value, decltype(newton)::value, decltype(to_contacts)::value>(law);
       },
       evflag != 0, force->newton_bond != 0, handover != nullptr);
+  // the law's own values of this step go back to the store's blocks when needed
+  if (store->extra_per_bond() > 0) store->values_changed();
   // after the step's forces: ice/viscoelastic's viscous elongation is that of this step
   if (neighbor->ago == 0) check_bonds();
 }
@@ -198,47 +231,60 @@ void IceBondBase::bond_loop_for(const Law &law)
     const int type = bondlist[3 * n + 2];
     if (type <= 0) continue;    // bond turned off by another command
 
+    IceLattice::BondView b;
+    b.n = n;
+    b.type = type;
+    b.i1 = i1;
+    b.i2 = i2;
     const double *const x1 = xx + 3 * i1;
     const double *const x2 = xx + 3 * i2;
-    const double delx = x1[0] - x2[0];
-    const double dely = x1[1] - x2[1];
-    const double delz = x1[2] - x2[2];
+    const double delx = b.del[0] = x1[0] - x2[0];
+    const double dely = b.del[1] = x1[1] - x2[1];
+    const double delz = b.del[2] = x1[2] - x2[2];
     const double rsq = delx * delx + dely * dely + delz * delz;
-    const double r = sqrt(rsq);
+    b.r = sqrt(rsq);
     // 1/r as r/r^2: the division runs beside the square root, not after it;
     // coincident nodes (closer than 1e-150): no direction, no force
-    const double rinv = (rsq > 1e-300) ? r * (1.0 / rsq) : 0.0;
-    double rdot = 0.0;    // dr/dt = (x1 - x2).(v1 - v2) / r
+    b.rinv = (rsq > 1e-300) ? b.r * (1.0 / rsq) : 0.0;
+    b.rdot = 0.0;
     if (Law::VELOCITY) {
-      const double *const v1 = vv + 3 * i1;
-      const double *const v2 = vv + 3 * i2;
-      rdot = rinv * (delx * (v1[0] - v2[0]) + dely * (v1[1] - v2[1]) + delz * (v1[2] - v2[2]));
+      b.v1 = vv + 3 * i1;
+      b.v2 = vv + 3 * i2;
+      b.rdot = b.rinv * (delx * (b.v1[0] - b.v2[0]) + dely * (b.v1[1] - b.v2[1]) + delz * (b.v1[2] - b.v2[2]));
     }
 
     double energy = 0.0;
-    const double fs = law.force(n, type, r, rdot, energy);    // tension positive
-
-    // a bond that carries no force may be a broken one whose atoms are far apart: noted
-    // here, handed over after the loop (HANDOVER: only with a pair ice/contact; a call
-    // in the loop, or its pointers held in registers for every bond, slowed ice/brittle
-    // in bench/run_bond_bench.py by 6-10 %)
-    if (HANDOVER && fs == 0.0) forceless[nforceless++] = n;
-
-    // tension pulls the atoms together: f1 = -fs (x1 - x2) / r = -f2
-    const double fbond = fs * rinv;
+    double f1[3];    // the force on atom i1
+    if constexpr (Law::CENTRAL) {
+      const double fs = law.force(b, energy);    // tension positive
+      // a bond that carries no force may be a broken one whose atoms are far apart:
+      // noted here, handed over after the loop (HANDOVER: only with a pair
+      // ice/contact; a call in the loop, or its pointers held in registers for every
+      // bond, slowed ice/brittle in bench/run_bond_bench.py by 6-10 %)
+      if (HANDOVER && fs == 0.0) forceless[nforceless++] = n;
+      // tension pulls the atoms together: f1 = -fs (x1 - x2) / r = -f2
+      const double fbond = fs * b.rinv;
+      f1[0] = -delx * fbond;
+      f1[1] = -dely * fbond;
+      f1[2] = -delz * fbond;
+      if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, energy, -fbond, delx, dely, delz);
+    } else {
+      law.force(b, f1, energy);
+      if (HANDOVER && f1[0] == 0.0 && f1[1] == 0.0 && f1[2] == 0.0) forceless[nforceless++] = n;
+      if (EVFLAG) ev_tally_vector(i1, i2, nlocal, NEWTON_BOND, energy, f1, b.del);
+    }
     if (NEWTON_BOND || i1 < nlocal) {
-      double *const f1 = ff + 3 * i1;
-      f1[0] -= delx * fbond;
-      f1[1] -= dely * fbond;
-      f1[2] -= delz * fbond;
+      double *const fa = ff + 3 * i1;
+      fa[0] += f1[0];
+      fa[1] += f1[1];
+      fa[2] += f1[2];
     }
     if (NEWTON_BOND || i2 < nlocal) {
-      double *const f2 = ff + 3 * i2;
-      f2[0] += delx * fbond;
-      f2[1] += dely * fbond;
-      f2[2] += delz * fbond;
+      double *const fb = ff + 3 * i2;
+      fb[0] -= f1[0];
+      fb[1] -= f1[1];
+      fb[2] -= f1[2];
     }
-    if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, energy, -fbond, delx, dely, delz);
   }
   if (HANDOVER) hand_over(forceless, nforceless);
 }

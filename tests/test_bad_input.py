@@ -95,7 +95,7 @@ cases += [
     ("field: group without bonds", IND + "group one id 1\nfix f one ice/field property ft dist lognormal 0.3 corr 0 seed 1\nrun 0\n", ["ice/field", "group one has no bonds"]),
     ("field: after the first run", IND + "run 0\nfix f all ice/field property ft dist lognormal 0.3 corr 0 seed 1\n", ["ice/field", "before the first run"]),
     ("field: atom style without bonds", BASE.format(style="atomic", bondtypes="") + "fix f all ice/field property ft dist lognormal 0.3 corr 0 seed 1\n", ["ice/field", "atom style with bonds"]),
-    ("field: k with ice/viscoelastic", BOND + "bond_style ice/viscoelastic\nbond_coeff 1 1e9 1e7 3 1e5\nfix f all ice/field property k dist lognormal 0.3 corr 0 seed 1\nrun 0\n", ["ice/field", "property k needs bond_style ice/brittle"]),
+    ("field: k with ice/viscoelastic", BOND + "bond_style ice/viscoelastic\nbond_coeff 1 1e9 1e7 3 1e5\nfix f all ice/field property k dist lognormal 0.3 corr 0 seed 1\nrun 0\n", ["ice/field", "bond style ice/viscoelastic takes no per-bond factor of k"]),
     ("field: two fixes for ft", IND + "fix f all ice/field property ft dist lognormal 0.3 corr 0 seed 1\nfix g all ice/field property ft dist lognormal 0.3 corr 0 seed 2\nrun 0\n", ["ice/field", "both set property ft"]),
     ("bond/local: unknown value", IND + "compute b all ice/bond/local batom1 energy\n", ["ice/bond/local", "unknown value 'energy'"]),
     ("bond/local: no values", IND + "compute b all ice/bond/local\n", ["ice/bond/local", "expected values"]),
