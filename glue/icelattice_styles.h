@@ -16,6 +16,8 @@
 #include "compute_ice_cracks.h"
 #include "compute_ice_cracks_atom.h"
 #include "compute_ice_energy.h"
+#include "compute_ice_stress_atom.h"
+#include "fix_ice_atom_values.h"
 #include "fix_ice_bond_state.h"
 #include "fix_ice_buoyancy.h"
 #include "fix_ice_clear.h"
@@ -39,6 +41,7 @@
   ICE_PAIR("ice/contact", LAMMPS_NS::PairIceContact, "contacts of unbonded nodes: spring, dashpot, friction") \
   ICE_FIX("ice/bond/state", LAMMPS_NS::FixIceBondState, "per-bond state of ice bonds")     \
   ICE_FIX("ice/handover", LAMMPS_NS::FixIceHandover, "hand-over of broken bonds to contacts") \
+  ICE_FIX("ice/atom/values", LAMMPS_NS::FixIceAtomValues, "per-atom quantities from the bond forces") \
   ICE_FIX("ICE_CONTACT_HISTORY", LAMMPS_NS::FixIceContactHistory, "contact history of pair ice/contact") \
   ICE_FIX("ice/indenter", LAMMPS_NS::FixIceIndenter, "rigid segment pushing ice nodes")     \
   ICE_FIX("ice/drive", LAMMPS_NS::FixIceDrive, "driven boundary with reaction force")      \
@@ -49,6 +52,7 @@
   ICE_COMPUTE("ice/cracks", LAMMPS_NS::ComputeIceCracks, "broken bonds and crack length")      \
   ICE_COMPUTE("ice/cracks/atom", LAMMPS_NS::ComputeIceCracksAtom, "broken bonds per atom")    \
   ICE_COMPUTE("ice/energy", LAMMPS_NS::ComputeIceEnergy, "energy dissipated by ice bonds")       \
+  ICE_COMPUTE("ice/stress/atom", LAMMPS_NS::ComputeIceStressAtom, "stress at each node from its bonds") \
   ICE_COMPUTE("ice/bond/local", LAMMPS_NS::ComputeIceBondLocal, "per-bond strength, stiffness, r0, state")
 
 template <class T> LAMMPS_NS::Bond *icelattice_bond_creator(LAMMPS_NS::LAMMPS *lmp)

@@ -434,7 +434,11 @@ void IceBondBase::check_type_range(const char *typestr, int &ilo, int &ihi)
 void IceBondBase::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  atom_values = FixIceAtomValues::find(lmp);
+  if (atom_values && atom_values->empty()) atom_values = nullptr;
+  if (atom_values) atom_values->begin_loop();
   if (neighbor->nbondlist > 0) compute_bonds();
+  if (atom_values) atom_values->end_loop();
 }
 
 void IceBondBase::ev_tally_vector(int i1, int i2, int nlocal, int newton_bond, double ebond,

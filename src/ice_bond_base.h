@@ -8,10 +8,12 @@
 
 #include "atom.h"
 #include "bond.h"
+#include "fix_ice_atom_values.h"
 #include "fix_ice_bond_state.h"
 #include "fix_ice_handover.h"
 #include "force.h"
 #include "ice_args.h"
+#include "ice_bond_view.h"
 #include "neighbor.h"
 
 #include <cmath>
@@ -41,17 +43,6 @@ template <class F, class... Flags> void with_flags(F &&f, bool first, Flags... r
   if (first) with_flags([&](auto... b) { f(std::true_type{}, b...); }, rest...);
   else with_flags([&](auto... b) { f(std::false_type{}, b...); }, rest...);
 }
-
-// What a force law sees of one bond-list entry n (bond type `type`, atoms i1 and i2):
-// the bond vector del = x1 - x2, its length r and 1/r (0 for coincident atoms), and,
-// for a law with VELOCITY, dr/dt and the atoms' velocities
-struct BondView {
-  int n, type, i1, i2;
-  double del[3];
-  double r, rinv;
-  double rdot;              // (x1 - x2).(v1 - v2) / r; VELOCITY laws only
-  const double *v1, *v2;    // VELOCITY laws only
-};
 
 // a bond type's constants c (with members k and ft) times the bond's factors of k and
 // Ft from fix ice/field, where there is one (FIELD)
@@ -112,6 +103,9 @@ class IceBondBase : public Bond {
   FixIceBondState *store;
   bool tally_energy() const { return store->energy_tally_requested(); }
   FixIceHandover *handover;    // while a pair ice/contact exists, else nullptr
+  // the per-atom quantities kept from the bond forces (IceLattice::AtomQuantity), while
+  // a style or compute has asked for one, else nullptr (looked up in each compute())
+  FixIceAtomValues *atom_values = nullptr;
   // an intact element stretched or compressed by more than 10 r0 means the run blew
   // up (set by ice/brittle; a visco-elastic element may creep that far)
   bool check_stretch;
@@ -189,7 +183,8 @@ class IceBondBase : public Bond {
   std::vector<CoeffSpec> coeff_specs;
   std::vector<double *> coeff_arrays;    // owned here; the style's members point at them
   void allocate();
-  template <class Law, bool EVFLAG, bool NEWTON_BOND, bool HANDOVER> void bond_loop_for(const Law &law);
+  template <class Law, bool EVFLAG, bool NEWTON_BOND, bool HANDOVER, bool QUANTITIES>
+  void bond_loop_for(const Law &law);
   std::vector<int> forceless_bonds;    // bond-list entries that carried no force in this loop
   // offer those bond-list entries to fix ice/handover, at their current length
   void hand_over(const int *entries, int count);
@@ -198,19 +193,20 @@ class IceBondBase : public Bond {
 template <class Law> void IceBondBase::bond_loop(const Law &law)
 {
   // one loop per combination: with a pair ice/contact (the hand-over check) or
-  // without, energy/virial or not, newton_bond on or off
+  // without, energy/virial or not, newton_bond on or off, per-atom quantities or not
   IceLattice::with_flags(
-      [&](auto ev, auto newton, auto to_contacts) {
-        bond_loop_for<Law, decltype(ev)::value, decltype(newton)::value, decltype(to_contacts)::value>(law);
+      [&](auto ev, auto newton, auto to_contacts, auto quantities) {
+        bond_loop_for<Law, decltype(ev)::value, decltype(newton)::value, decltype(to_contacts)::value,
+                      decltype(quantities)::value>(law);
       },
-      evflag != 0, force->newton_bond != 0, handover != nullptr);
+      evflag != 0, force->newton_bond != 0, handover != nullptr, atom_values != nullptr);
   // the law's own values of this step go back to the store's blocks when needed
   if (store->extra_per_bond() > 0) store->values_changed();
   // after the step's forces: ice/viscoelastic's viscous elongation is that of this step
   if (neighbor->ago == 0) check_bonds();
 }
 
-template <class Law, bool EVFLAG, bool NEWTON_BOND, bool HANDOVER>
+template <class Law, bool EVFLAG, bool NEWTON_BOND, bool HANDOVER, bool QUANTITIES>
 void IceBondBase::bond_loop_for(const Law &law)
 {
   const int nbondlist = neighbor->nbondlist;
@@ -273,6 +269,7 @@ void IceBondBase::bond_loop_for(const Law &law)
       if (HANDOVER && f1[0] == 0.0 && f1[1] == 0.0 && f1[2] == 0.0) forceless[nforceless++] = n;
       if (EVFLAG) ev_tally_vector(i1, i2, nlocal, NEWTON_BOND, energy, f1, b.del);
     }
+    if (QUANTITIES) atom_values->tally(b, store->r0_list()[n], f1, NEWTON_BOND || i1 < nlocal, NEWTON_BOND || i2 < nlocal);
     if (NEWTON_BOND || i1 < nlocal) {
       double *const fa = ff + 3 * i1;
       fa[0] += f1[0];
