@@ -5,7 +5,10 @@ left, the failure stress of the centre-cracked plates scaled with the lattice
 material set (ice_rule toughness and strength); middle, the strips' failure stress over
 sigma_t against l; right, stress against nominal strain of the plates at l = 1 m.
 
-  /usr/bin/python3 tools/fracture_figures.py [examples/fracture] [doc/figures/fracture-plate.png]
+  /usr/bin/python3 tools/fracture_figures.py [examples/fracture] [examples/fracture/fracture-plate.png]
+
+The figure goes into the example folder (ignored by git); doc/figures/fracture-plate.png is
+the committed copy: cp examples/fracture/fracture-plate.png doc/figures/ to refresh it.
 """
 import os
 import re
@@ -17,7 +20,7 @@ import matplotlib.pyplot as plt
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ex = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "examples", "fracture")
-out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "doc", "figures", "fracture-plate.png")
+out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ex, "fracture-plate.png")
 
 plates, strips = {}, {}
 for line in open(os.path.join(ex, "results.txt")):

@@ -19,6 +19,7 @@ tension along [100] breaks the regular lattice at SIGT):
        pi / (4 beta), where Hetenyi's moment is largest.
 
   /usr/bin/python3 run.py            # about 5 min on 2 cores; writes work/, flexure.txt, the figure
+                                     # flexure-edge.png (here; doc/figures keeps the committed copy)
   /usr/bin/python3 run.py --quick    # 4 layers only (the default-suite test uses it)
 """
 import math
@@ -125,7 +126,7 @@ def main():
         ax.set_title("floating strip, edge line load 15 kN/m (A = 2 m, k = 4e9 N/m)")
         ax.legend(fontsize=8)
         fig.tight_layout()
-        out = os.path.join(ROOT, "doc", "figures", "flexure-edge.png")
+        out = os.path.join(HERE, "flexure-edge.png")   # cp to doc/figures/ to refresh the docs' copy
         fig.savefig(out, dpi=110)
         print("figure:", os.path.relpath(out, ROOT))
     else:

@@ -14,8 +14,9 @@ lattice (the same seeds), sea ice 0.4 MPa, w = 6 m, h = 1 m, 0.11 m/s, to d = 0.
   /usr/bin/python3 run.py              # 2 layers (d0 = 0.612 m), 8 lattices; 3 layers (d0 = 0.408 m), 4 lattices: about 22 min on 2 cores
   /usr/bin/python3 run.py --quick      # 2 layers, 2 lattices (about 2 min)
 
-Writes work/ (logs, records), indentation3d.txt (the tables) and
-doc/figures/indentation3d.png; prints the tables.
+Writes, in this folder, work/ (logs, records), indentation3d.txt (the tables) and
+indentation3d.png (doc/figures keeps the committed copy: cp it there to refresh);
+prints the tables.
 """
 import math
 import os
@@ -124,7 +125,7 @@ def main():
     axes[0].set_ylabel("mean indentor stress (MPa)")
     fig.suptitle("plane indentation, 2 node layers in 3-D (d0 = 0.612 m) and 2-D at l = d0")
     fig.tight_layout()
-    out = os.path.join(ROOT, "doc", "figures", "indentation3d.png")
+    out = os.path.join(HERE, "indentation3d.png")   # cp to doc/figures/ to refresh the docs' copy
     fig.savefig(out, dpi=110)
     print("figure:", os.path.relpath(out, ROOT))
 
