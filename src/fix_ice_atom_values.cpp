@@ -21,18 +21,21 @@
 using namespace LAMMPS_NS;
 
 FixIceAtomValues::FixIceAtomValues(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), width(0), rows(nullptr), nmax_rows(0), laststep(-1)
+    Fix(lmp, narg, arg), width(0), rows(nullptr), nmax_rows(0), laststep(-1), pending_width(0)
 {
   if (narg != 3 || strcmp(id, ID) != 0)
     error->all(FLERR, "Fix ice/atom/values is internal: the IceLattice styles make it as 'fix {} all "
                       "ice/atom/values'", ID);
+  restart_peratom = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
 }
 
 FixIceAtomValues::~FixIceAtomValues()
 {
   atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
   memory->destroy(rows);
 }
 
@@ -76,6 +79,24 @@ void FixIceAtomValues::relayout(int newwidth)
     std::copy(o, o + old, rows[i]);
     std::copy(o + old, o + 2 * old, rows[i] + width);
   }
+  // the rows of a restart file, once the quantities are those it was written with
+  if (pending_width > 0 && pending_width == width) {
+    const int nrows = (int) (pending.size() / (2 * width));
+    for (int i = 0; i < nrows && i < atom->nlocal; i++)
+      std::copy(pending.begin() + (std::size_t) i * 2 * width, pending.begin() + (std::size_t) (i + 1) * 2 * width, rows[i]);
+    pending.clear();
+    pending_width = 0;
+  }
+}
+
+// rows of a restart file that no quantity asked for again are dropped at the first run
+void FixIceAtomValues::init()
+{
+  if (pending_width > 0 && comm->me == 0)
+    error->warning(FLERR, "Fix {}: the per-atom quantities of the restart file ({} columns) are not the ones "
+                          "asked for now ({} columns): they start from 0", ID, pending_width, width);
+  pending.clear();
+  pending_width = 0;
 }
 
 void FixIceAtomValues::begin_loop()
@@ -155,6 +176,32 @@ void FixIceAtomValues::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   for (int k = 0; k < n; k++)
     for (int c = 0; c < width; c++) rows[list[k]][c] += buf[m++];
+}
+
+// record: [0] its length, [1] the width, then the row (2 x width)
+int FixIceAtomValues::pack_restart(int i, double *buf)
+{
+  buf[0] = 2 + 2 * width;
+  buf[1] = width;
+  std::copy(rows[i], rows[i] + 2 * width, buf + 2);
+  return 2 + 2 * width;
+}
+
+void FixIceAtomValues::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  const double *rec = &extra[nlocal][m];
+  const int w = static_cast<int>(rec[1]);
+  if (w == width && width > 0) {
+    std::copy(rec + 2, rec + 2 + 2 * w, rows[nlocal]);
+    return;
+  }
+  // read before the quantities are asked for again: kept until they are
+  pending_width = w;
+  if (pending.size() < (std::size_t) (nlocal + 1) * 2 * w) pending.resize((std::size_t) (nlocal + 1) * 2 * w, 0.0);
+  std::copy(rec + 2, rec + 2 + 2 * w, pending.begin() + (std::size_t) nlocal * 2 * w);
 }
 
 double FixIceAtomValues::memory_usage()

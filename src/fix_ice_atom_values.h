@@ -26,7 +26,8 @@ namespace LAMMPS_NS {
 // the last force computation, and `input`, the one the force laws of that computation
 // read (owned and ghost atoms). A computation for a new step takes the last `step` as
 // its `input`; a second one for the same step (the setup of a following run) reads the
-// same `input` again, so it repeats the step. The rows migrate with the atoms.
+// same `input` again, so it repeats the step. The rows migrate with the atoms and go
+// into restart files.
 class FixIceAtomValues : public Fix {
  public:
   static constexpr const char *ID = "ICE_ATOM_VALUES";
@@ -39,6 +40,7 @@ class FixIceAtomValues : public Fix {
   // keep quantity q (made if there is none, kept once per name); returns its offset
   static int keep(class LAMMPS *lmp, std::unique_ptr<IceLattice::AtomQuantity> q);
   bool empty() const { return quantities.empty(); }
+  void init() override;
 
   // the bond loop: before it (newstep: a new step), for each bond, after it
   void begin_loop();
@@ -63,6 +65,10 @@ class FixIceAtomValues : public Fix {
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override { return 2 + 2 * width; }
+  int maxsize_restart() override { return 2 + 2 * width; }
   double memory_usage() override;
 
  private:
@@ -72,6 +78,12 @@ class FixIceAtomValues : public Fix {
   double **rows;
   int nmax_rows;
   bigint laststep;
+  // rows read from a restart file before the quantities were asked for again (the fix
+  // is made, and reads its atoms, before its quantities are added): the width they
+  // were written with, and the rows of local atoms 0, 1, ...; applied once the
+  // quantities have that width again, before the first force computation
+  int pending_width;
+  std::vector<double> pending;
   void relayout(int newwidth);
 };
 

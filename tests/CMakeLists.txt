@@ -5,7 +5,7 @@ if(NOT ICE_PYTHON)
   find_program(ICE_PYTHON NAMES python3 REQUIRED)
 endif()
 
-set(ICE_TESTS uniaxial energy break cracks restart mpi bad_input viscoelastic viscoelastic_lattice clear energy_balance indenter indentation stability buoyancy extremes contact handover ridge ridge_layer similarity sustained field silent softening gf_material indenter3d lattice3d flexure 3d_invariance slope standoff)
+set(ICE_TESTS stress_atom uniaxial energy break cracks restart mpi bad_input viscoelastic viscoelastic_lattice clear energy_balance indenter indentation stability buoyancy extremes contact handover ridge ridge_layer similarity sustained field silent softening gf_material indenter3d lattice3d flexure 3d_invariance slope standoff)
 set(_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 if(ICELATTICE_TEST_LMP)
   # the same tests against another LAMMPS, which loads the plugin with `plugin load`
@@ -44,6 +44,15 @@ endif()
 add_test(NAME compile_lammps2025
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/compile_lammps2025.sh ${CMAKE_BINARY_DIR}/lammps2025-check)
 set_tests_properties(compile_lammps2025 PROPERTIES TIMEOUT 900)
+
+# a throwaway bond law in its own files (tests/newlaw/), built into a test binary beside
+# the IceLattice styles: a new law needs no other file (test_newlaw.py)
+add_executable(lmp_ice_newlaw newlaw/main_newlaw.cpp newlaw/bond_ice_testlaw.cpp $<TARGET_OBJECTS:icelattice_styles>)
+target_link_libraries(lmp_ice_newlaw PRIVATE icelattice_styles ${LAMMPS_LIBRARY})
+file(MAKE_DIRECTORY ${ICE_OMPI_TMP}/newlaw)
+add_test(NAME newlaw COMMAND ${ICE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_newlaw.py WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(newlaw PROPERTIES TIMEOUT 600 PROCESSORS 2
+                     ENVIRONMENT "${_lmp_env};ICE_LMP_NEWLAW=$<TARGET_FILE:lmp_ice_newlaw>;${_mpi_env};OMPI_MCA_orte_tmpdir_base=${ICE_OMPI_TMP}/newlaw")
 
 # the implicit Maxwell-Glen step of ice/viscoelastic, tested directly (GoogleTest)
 find_package(GTest REQUIRED)
