@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Is the paper's 0.11 m/s quasi-static? (issue #4: "halving the velocity changes the
+"""Is the paper's 0.11 m/s quasi-static? ("halving the velocity changes the
 brittle peak stress by less than 5 %").
 
 The peak of one lattice is chaotic (bench/speed_accuracy.py, study `floor`: a time step

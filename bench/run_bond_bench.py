@@ -7,6 +7,7 @@ Runs bench/in.bondbench (an intact 2-D triangular lattice, default 240 x 200 =
   harmonic          bond_style harmonic (built into LAMMPS; the baseline)
   brittle b=0       bond_style ice/brittle, dashpot off
   brittle b=2.8e4   bond_style ice/brittle, dashpot on (needs ghost velocities)
+  softening b=0     bond_style ice/softening, Ft = 4e5 N, W = 200 J (elastic throughout)
   viscoelastic      bond_style ice/viscoelastic, k = 1e9, B = 19 MN s^(1/3) m^(-1/3), n = 3,
                     at its default tol (1e-6) and at each tol of --tols (default 1e-12 1e-9)
 
@@ -18,10 +19,14 @@ step, minimum and median over the repeats, and the ratio to harmonic.
 With --np N each run goes under `mpirun --allow-run-as-root -np N`; the figure
 is then wall time per bond-step of the whole lattice (not per rank).
 
+With --baseline OTHER_LMP every IceLattice case runs with that binary too (another build
+of the package, say), interleaved with the first, and the table gets the ratio of each
+case's time to the same case with the baseline binary.
+
 Timings on small shared machines are bimodal: compare only ratios from one
 invocation.
 
-  /usr/bin/python3 bench/run_bond_bench.py [--np 2] [--lmp build/lmp_ice] [--repeats 5]
+  /usr/bin/python3 bench/run_bond_bench.py [--np 2] [--lmp build/lmp_ice] [--baseline OTHER] [--repeats 5]
 """
 
 import argparse
@@ -79,6 +84,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--lmp", default="build/lmp_ice", help="LAMMPS binary (default build/lmp_ice, "
                     "relative to the current directory or the repository root)")
+    ap.add_argument("--baseline", default=None, help="a second binary: every IceLattice case runs with it "
+                    "too, and the table gives the ratio to it")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks (default 1: no mpirun)")
     ap.add_argument("--mpirun", default="mpirun --allow-run-as-root",
                     help="MPI launcher, without -np (default '%(default)s')")
@@ -98,37 +105,48 @@ def main():
         ("harmonic", {"style": "harmonic"}),
         ("ice/brittle b=0", {"style": "ice/brittle", "b": 0}),
         (f"ice/brittle b={args.b}", {"style": "ice/brittle", "b": args.b}),
+        ("ice/softening b=0", {"style": "ice/softening", "b": 0}),
         ("ice/viscoelastic B=1.9e7", {"style": "ice/viscoelastic", "b": 0}),
     ] + [(f"ice/viscoelastic tol {t}", {"style": "ice/viscoelastic", "b": 0, "tol": t})
          for t in args.tols.split()]
+    binary = {name: lmp for name, _ in cases}
+    if args.baseline:
+        base = find_lmp(args.baseline)
+        cases += [(name + " [baseline]", v) for name, v in cases if v["style"] != "harmonic"]
+        binary.update({name: base for name, _ in cases if name.endswith(" [baseline]")})
     common = {"nx": args.nx, "ny": args.ny, "steps": args.steps}
     times = {name: [] for name, _ in cases}
     nbonds = None
-    print(f"# {lmp}, {args.np} rank(s), {args.nx} x {args.ny} nodes, {args.steps} steps, "
+    print(f"# {lmp}" + (f" against the baseline {base}" if args.baseline else "") + f", {args.np} rank(s), {args.nx} x {args.ny} nodes, {args.steps} steps, "
           f"{args.repeats} repeats, interleaved", flush=True)
     with tempfile.TemporaryDirectory(prefix="bondbench-") as workdir:
         for rep in range(args.repeats):
             # rotate the order so that no case always runs first (or after the same one)
             order = cases[rep % len(cases):] + cases[:rep % len(cases)]
             for name, variables in order:
-                ns, nb, _ = run_one(args, lmp, dict(common, **variables), workdir)
+                ns, nb, _ = run_one(args, binary[name], dict(common, **variables), workdir)
                 if nbonds is None:
                     nbonds = nb
                 elif nb != nbonds:
                     sys.exit(f"run_bond_bench: bond count changed between runs ({nbonds} vs {nb})")
                 times[name].append(ns)
-                print(f"#   repeat {rep + 1}: {name:<20s} {ns:7.3f} ns/bond-step", flush=True)
+                print(f"#   repeat {rep + 1}: {name:<36s} {ns:7.3f} ns/bond-step", flush=True)
 
     print(f"# {nbonds} bonds; Bond-section time per bond per step"
           + (" (wall, whole lattice)" if args.np > 1 else ""))
     label = "ns/bond-step" if args.np == 1 else "wall ns/bond-step"
-    print(f"{'style':<22s} {'min ' + label:>22s} {'median':>9s} {'ratio(min)':>11s} {'ratio(med)':>11s}")
+    extra = f" {'/baseline(min)':>15s} {'/baseline(med)':>15s}" if args.baseline else ""
+    print(f"{'style':<36s} {'min ' + label:>22s} {'median':>9s} {'ratio(min)':>11s} {'ratio(med)':>11s}" + extra)
     hmin = min(times["harmonic"])
     hmed = statistics.median(times["harmonic"])
     for name, _ in cases:
         tmin = min(times[name])
         tmed = statistics.median(times[name])
-        print(f"{name:<22s} {tmin:22.3f} {tmed:9.3f} {tmin / hmin:11.3f} {tmed / hmed:11.3f}")
+        line = f"{name:<36s} {tmin:22.3f} {tmed:9.3f} {tmin / hmin:11.3f} {tmed / hmed:11.3f}"
+        bname = name + " [baseline]"
+        if args.baseline and bname in times:
+            line += f" {tmin / min(times[bname]):15.3f} {tmed / statistics.median(times[bname]):15.3f}"
+        print(line)
 
 
 if __name__ == "__main__":

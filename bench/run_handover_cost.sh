@@ -1,6 +1,6 @@
 #!/bin/sh
-# The hand-over of broken bonds to contacts, before and after it became rank-local
-# (issue 14): the 1e6-node brittle indentation of run_large_indentation.sh (1000 x 1000
+# The hand-over of broken bonds to contacts, before and after it became rank-local:
+# the 1e6-node brittle indentation of run_large_indentation.sh (1000 x 1000
 # nodes, w = 40 m, sea ice 0.4 MPa) with contacts (pair ice/contact, undamped, as the
 # earlier deck had them), to d = DMAX, on 1 and 2 ranks, with this checkout's lmp_ice and
 # with the one of commit OLD (default 1f9bfd5: the store edited the special lists after an

@@ -1,17 +1,17 @@
 #!/bin/sh
-# A 1e6-node brittle plane indentation (issue #6, part C): examples/indentation/in.indentation
+# A 1e6-node brittle plane indentation: examples/indentation/in.indentation
 # with 1000 x 1000 nodes at l = 1 m (a sheet 1000 m wide and 866 m long) against a 40 m
 # flat structure, sea ice 0.4 MPa, the paper's dt, b and v, run to an indentation of DMAX
 # (default 0.4 m; the peak comes before it) on NP MPI ranks (default 2). Prints the peak,
 # the wall time and the memory, and writes them to $WORK/large.txt.
 #
-#   sh bench/run_large_indentation.sh                 # about 11 min on 2 cores
+#   DMAX=0.2 sh bench/run_large_indentation.sh        # to the peak: about 4 min on 2 cores
 #   NP=1 DMAX=0.3 sh bench/run_large_indentation.sh
 #
 # Settings (environment): LMP (default build/lmp_ice), NP (2), NX (1000), NY (1000), W (40),
 # DMAX (0.4), V (0.11), SEED (4871), WORK (bench/work-large), MPIRUN (mpirun --allow-run-as-root),
 # RUN (no: only the figure from the data file there), FIG (default doc/figures/speed-large.png).
-# Measured: 640 s on 2 ranks (2 cores), peak 1.80 MPa at 0.145 m (doc/speed-accuracy.md).
+# Results: doc/performance.md ("A 1e6-node brittle indentation").
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 LMP=${LMP:-$root/build/lmp_ice}

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Scale and cost benchmark of IceLattice (issue #6, part B).
+"""Scale and cost benchmark of IceLattice.
 
 One invocation measures, each case interleaved with its baseline and repeated
 (--repeats, default 3; minimum and median reported):

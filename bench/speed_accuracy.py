@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Speed against accuracy of the brittle plane indentation (issue #6, part A).
+"""Speed against accuracy of the brittle plane indentation.
 
 Runs examples/indentation/in.indentation (sea ice, sigma_t = 0.4 MPa, a 50 m x 52 m
 sheet, a 6 m indentor, to an indentation of 0.2 m; every peak is before 0.15 m)

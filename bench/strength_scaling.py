@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""How the brittle indentation peak scales with the tensile strength (issue #4).
+"""How the brittle indentation peak scales with the tensile strength.
 
 The similarity law. Up to its first broken bond the brittle lattice of in.indentation
 (linear springs k, linear dashpots b, a linear penalty indentor, driven edges) has no
@@ -48,8 +48,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import speed_accuracy as sa  # noqa: E402
 
-FIELD_SEA = (3.0, 6.1)      # Croasdale 1970, MPa: the issue's range for 0.2-0.6 MPa
-FIELD_FRESH = (5.4, 9.0)    # Miller et al. 1974, MPa: the issue's range for 1.0 MPa
+FIELD_SEA = (3.0, 6.1)      # Croasdale 1970, MPa: the field range for 0.2-0.6 MPa
+FIELD_FRESH = (5.4, 9.0)    # Miller et al. 1974, MPa: the field range for 1.0 MPa
 CHAIN = [(0.2e6, 0.0275), (0.4e6, 0.055), (0.8e6, 0.11)]   # one v / sigma_t: similar if the law holds
 
 

@@ -1,4 +1,4 @@
-"""The similarity law of the brittle lattice (bench/strength_scaling.py, doc/validation.md).
+"""The similarity law of the brittle lattice (bench/strength_scaling.py, doc/paper.md, "Why the peak grows less than the strength").
 
 ice/brittle (linear spring and dashpot, a force threshold), the linear penalty indentor
 and the driven edges have no stress scale but the element strength Ft: the indentation

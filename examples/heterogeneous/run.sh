@@ -1,6 +1,6 @@
 #!/bin/sh
 # Heterogeneous ice (fix ice/field): the validation runs and the figures of
-# examples/heterogeneous/README.md and doc/validation.md. About 12 min on 2 cores.
+# examples/heterogeneous/README.md and doc/beyond.md ("Heterogeneous ice and the size effect"). About 12 min on 2 cores.
 #
 #   sh run.sh                 (from any directory)
 #   RUN=no sh run.sh          (tables and figures from the files already there)

@@ -21,7 +21,7 @@
 #   RAMP   velocity ramp-up time, s          (default 0)
 #   W      indentor width, m                 (default 6, the paper's)
 #   JITTER lattice irregularity, l            (default 0.15, the deck's; 0.2: see
-#          doc/validation.md, "Why the peak grows less than the strength")
+#          doc/paper.md, "Why the peak grows less than the strength")
 #   BH     dashpot constant b per metre of thickness, N s/m (default: that of
 #          MATERIAL, 28e3); when set, a temporary copy of MATERIAL with ice_bh = BH
 #          is used (and removed at the end)
