@@ -16,6 +16,10 @@ class LAMMPS;
 // style maps). LAMMPS's `clear` rebuilds Force and Modify: call it again after.
 void icelattice_register(LAMMPS_NS::LAMMPS *lmp);
 
+// lmp_ice's main(): MPI, a LAMMPS instance with the styles (and those `also` adds, for
+// a test build), its input, the end
+int icelattice_main(int argc, char **argv, void (*also)(LAMMPS_NS::LAMMPS *) = nullptr);
+
 // The same with C linkage, for ctypes (Python): `lmp` is a LAMMPS handle.
 extern "C" void icelattice_register_handle(void *lmp);
 

@@ -9,8 +9,11 @@
 #include "icelattice_styles.h"
 
 #include "force.h"
+#include "input.h"
 #include "lammps.h"
 #include "modify.h"
+
+#include <mpi.h>
 
 using namespace LAMMPS_NS;
 
@@ -31,4 +34,17 @@ void icelattice_register(LAMMPS *lmp)
 extern "C" void icelattice_register_handle(void *lmp)
 {
   icelattice_register(static_cast<LAMMPS *>(lmp));
+}
+
+int icelattice_main(int argc, char **argv, void (*also)(LAMMPS *))
+{
+  MPI_Init(&argc, &argv);
+  auto lmp = new LAMMPS(argc, argv, MPI_COMM_WORLD);
+  icelattice_register(lmp);
+  if (also) also(lmp);
+  lmp->input->file();
+  delete lmp;
+  MPI_Barrier(MPI_COMM_WORLD);
+  MPI_Finalize();
+  return 0;
 }

@@ -40,7 +40,7 @@ FixIceBondState::FixIceBondState(LAMMPS *lmp, int narg, char **arg) :
                ID, id);
   nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
   if (nvalues < OWN)
-    error->all(FLERR, "Fix ice/bond/state: nvalues must be >= {}, got {}", OWN, nvalues);
+    error->all(FLERR, "Fix ice/bond/state: nvalues must be >= {}, got {}", (int) OWN, nvalues);
   if (atom->molecular != 1)
     error->all(FLERR, "Fix ice/bond/state requires an atom style with bonds (e.g. atom_style bond)");
 

@@ -395,15 +395,11 @@ double FixIceBuoyancy::compute_vector(int n)
 
 void FixIceBuoyancy::write_restart(FILE *fp)
 {
-  // the energy dissipated by drag so far
-  const double mine = drag_work.dissipated();
-  IceLattice::write_rank_sums(fp, world, comm->me, &mine, 1);
+  drag_work.write_restart(fp, world, comm->me);    // the energy dissipated by drag so far
 }
 
 void FixIceBuoyancy::restart(char *buf)
 {
-  double mine;
-  IceLattice::read_rank_sums(buf, comm->me, &mine, 1);
-  drag_work.set_dissipated(mine);
+  drag_work.read_restart(buf, comm->me);
   force_flag = 0;
 }

@@ -124,14 +124,11 @@ double FixIceWater::compute_vector(int n)
 
 void FixIceWater::write_restart(FILE *fp)
 {
-  const double mine = drag_work.dissipated();
-  IceLattice::write_rank_sums(fp, world, comm->me, &mine, 1);
+  drag_work.write_restart(fp, world, comm->me);
 }
 
 void FixIceWater::restart(char *buf)
 {
-  double mine;
-  IceLattice::read_rank_sums(buf, comm->me, &mine, 1);
-  drag_work.set_dissipated(mine);
+  drag_work.read_restart(buf, comm->me);
   force_flag = 0;
 }

@@ -27,8 +27,10 @@
 // with compiler-specific code.
 #if defined(__GNUC__)
 #define ICE_LAW_INLINE inline __attribute__((always_inline))
+#define ICE_NOINLINE __attribute__((noinline))
 #else
 #define ICE_LAW_INLINE inline
+#define ICE_NOINLINE
 #endif
 
 namespace IceLattice {
@@ -185,6 +187,7 @@ class IceBondBase : public Bond {
   void allocate();
   template <class Law, bool EVFLAG, bool NEWTON_BOND, bool HANDOVER, bool QUANTITIES>
   void bond_loop_for(const Law &law);
+  template <class Law> void bond_loop_with_quantities(const Law &law);
   std::vector<int> forceless_bonds;    // bond-list entries that carried no force in this loop
   // offer those bond-list entries to fix ice/handover, at their current length
   void hand_over(const int *entries, int count);
@@ -193,17 +196,30 @@ class IceBondBase : public Bond {
 template <class Law> void IceBondBase::bond_loop(const Law &law)
 {
   // one loop per combination: with a pair ice/contact (the hand-over check) or
-  // without, energy/virial or not, newton_bond on or off, per-atom quantities or not
-  IceLattice::with_flags(
-      [&](auto ev, auto newton, auto to_contacts, auto quantities) {
-        bond_loop_for<Law, decltype(ev)::value, decltype(newton)::value, decltype(to_contacts)::value,
-                      decltype(quantities)::value>(law);
-      },
-      evflag != 0, force->newton_bond != 0, handover != nullptr, atom_values != nullptr);
+  // without, energy/virial or not, newton_bond on or off; with per-atom quantities,
+  // the same loops out of line (inlined here too, they made GCC compile the loops
+  // without them 5 % slower: 4 more instructions per bond, by callgrind)
+  if (atom_values)
+    bond_loop_with_quantities(law);
+  else
+    IceLattice::with_flags(
+        [&](auto ev, auto newton, auto to_contacts) {
+          bond_loop_for<Law, decltype(ev)::value, decltype(newton)::value, decltype(to_contacts)::value, false>(law);
+        },
+        evflag != 0, force->newton_bond != 0, handover != nullptr);
   // the law's own values of this step go back to the store's blocks when needed
   if (store->extra_per_bond() > 0) store->values_changed();
   // after the step's forces: ice/viscoelastic's viscous elongation is that of this step
   if (neighbor->ago == 0) check_bonds();
+}
+
+template <class Law> ICE_NOINLINE void IceBondBase::bond_loop_with_quantities(const Law &law)
+{
+  IceLattice::with_flags(
+      [&](auto ev, auto newton, auto to_contacts) {
+        bond_loop_for<Law, decltype(ev)::value, decltype(newton)::value, decltype(to_contacts)::value, true>(law);
+      },
+      evflag != 0, force->newton_bond != 0, handover != nullptr);
 }
 
 template <class Law, bool EVFLAG, bool NEWTON_BOND, bool HANDOVER, bool QUANTITIES>
@@ -227,30 +243,26 @@ void IceBondBase::bond_loop_for(const Law &law)
     const int type = bondlist[3 * n + 2];
     if (type <= 0) continue;    // bond turned off by another command
 
-    IceLattice::BondView b;
-    b.n = n;
-    b.type = type;
-    b.i1 = i1;
-    b.i2 = i2;
     const double *const x1 = xx + 3 * i1;
     const double *const x2 = xx + 3 * i2;
-    const double delx = b.del[0] = x1[0] - x2[0];
-    const double dely = b.del[1] = x1[1] - x2[1];
-    const double delz = b.del[2] = x1[2] - x2[2];
+    const double delx = x1[0] - x2[0];
+    const double dely = x1[1] - x2[1];
+    const double delz = x1[2] - x2[2];
     const double rsq = delx * delx + dely * dely + delz * delz;
-    b.r = sqrt(rsq);
+    const double r = sqrt(rsq);
     // 1/r as r/r^2: the division runs beside the square root, not after it;
     // coincident nodes (closer than 1e-150): no direction, no force
-    b.rinv = (rsq > 1e-300) ? b.r * (1.0 / rsq) : 0.0;
-    b.rdot = 0.0;
+    const double rinv = (rsq > 1e-300) ? r * (1.0 / rsq) : 0.0;
+    const double *v1 = nullptr, *v2 = nullptr;
+    double rdot = 0.0;    // dr/dt = (x1 - x2).(v1 - v2) / r
     if (Law::VELOCITY) {
-      b.v1 = vv + 3 * i1;
-      b.v2 = vv + 3 * i2;
-      b.rdot = b.rinv * (delx * (b.v1[0] - b.v2[0]) + dely * (b.v1[1] - b.v2[1]) + delz * (b.v1[2] - b.v2[2]));
+      v1 = vv + 3 * i1;
+      v2 = vv + 3 * i2;
+      rdot = rinv * (delx * (v1[0] - v2[0]) + dely * (v1[1] - v2[1]) + delz * (v1[2] - v2[2]));
     }
+    const IceLattice::BondView b{n, type, i1, i2, {delx, dely, delz}, r, rinv, rdot, v1, v2};
 
     double energy = 0.0;
-    double f1[3];    // the force on atom i1
     if constexpr (Law::CENTRAL) {
       const double fs = law.force(b, energy);    // tension positive
       // a bond that carries no force may be a broken one whose atoms are far apart:
@@ -259,28 +271,43 @@ void IceBondBase::bond_loop_for(const Law &law)
       // bond, slowed ice/brittle in bench/run_bond_bench.py by 6-10 %)
       if (HANDOVER && fs == 0.0) forceless[nforceless++] = n;
       // tension pulls the atoms together: f1 = -fs (x1 - x2) / r = -f2
-      const double fbond = fs * b.rinv;
-      f1[0] = -delx * fbond;
-      f1[1] = -dely * fbond;
-      f1[2] = -delz * fbond;
+      const double fbond = fs * rinv;
+      if (NEWTON_BOND || i1 < nlocal) {
+        double *const fa = ff + 3 * i1;
+        fa[0] -= delx * fbond;
+        fa[1] -= dely * fbond;
+        fa[2] -= delz * fbond;
+      }
+      if (NEWTON_BOND || i2 < nlocal) {
+        double *const fb = ff + 3 * i2;
+        fb[0] += delx * fbond;
+        fb[1] += dely * fbond;
+        fb[2] += delz * fbond;
+      }
       if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, energy, -fbond, delx, dely, delz);
+      if (QUANTITIES) {
+        const double f1[3] = {-delx * fbond, -dely * fbond, -delz * fbond};
+        atom_values->tally(b, store->r0_list()[n], f1, NEWTON_BOND || i1 < nlocal, NEWTON_BOND || i2 < nlocal);
+      }
     } else {
+      double f1[3];    // the force on atom i1, -f1 on atom i2
       law.force(b, f1, energy);
       if (HANDOVER && f1[0] == 0.0 && f1[1] == 0.0 && f1[2] == 0.0) forceless[nforceless++] = n;
+      if (NEWTON_BOND || i1 < nlocal) {
+        double *const fa = ff + 3 * i1;
+        fa[0] += f1[0];
+        fa[1] += f1[1];
+        fa[2] += f1[2];
+      }
+      if (NEWTON_BOND || i2 < nlocal) {
+        double *const fb = ff + 3 * i2;
+        fb[0] -= f1[0];
+        fb[1] -= f1[1];
+        fb[2] -= f1[2];
+      }
       if (EVFLAG) ev_tally_vector(i1, i2, nlocal, NEWTON_BOND, energy, f1, b.del);
-    }
-    if (QUANTITIES) atom_values->tally(b, store->r0_list()[n], f1, NEWTON_BOND || i1 < nlocal, NEWTON_BOND || i2 < nlocal);
-    if (NEWTON_BOND || i1 < nlocal) {
-      double *const fa = ff + 3 * i1;
-      fa[0] += f1[0];
-      fa[1] += f1[1];
-      fa[2] += f1[2];
-    }
-    if (NEWTON_BOND || i2 < nlocal) {
-      double *const fb = ff + 3 * i2;
-      fb[0] -= f1[0];
-      fb[1] -= f1[1];
-      fb[2] -= f1[2];
+      if (QUANTITIES)
+        atom_values->tally(b, store->r0_list()[n], f1, NEWTON_BOND || i1 < nlocal, NEWTON_BOND || i2 < nlocal);
     }
   }
   if (HANDOVER) hand_over(forceless, nforceless);

@@ -6,6 +6,8 @@
 #ifndef LMP_ICE_DRAG_H
 #define LMP_ICE_DRAG_H
 
+#include "ice_restart.h"
+
 namespace LAMMPS_NS {
 class Memory;
 }
@@ -31,7 +33,9 @@ class DragWork {
   // at the end of a step: the velocities at its end
   void end_of_step(double **v, const int *mask, int groupbit, int nlocal, double dt);
   double dissipated() const { return ediss; }    // this rank, up to the current velocities
-  void set_dissipated(double e) { ediss = e; }
+  // the fix's global restart record: the energy dissipated so far (summed over the ranks)
+  void write_restart(FILE *fp, MPI_Comm world, int me) const { write_rank_sums(fp, world, me, &ediss, 1); }
+  void read_restart(const char *buf, int me) { read_rank_sums(buf, me, &ediss, 1); }
 
  private:
   double **fdrag = nullptr;    // per local atom: drag force and the velocity it used

@@ -11,22 +11,11 @@
 #include "force.h"
 #include "icelattice.h"
 #include "icelattice_styles.h"
-#include "input.h"
 #include "lammps.h"
-
-#include <mpi.h>
-
-using namespace LAMMPS_NS;
 
 int main(int argc, char **argv)
 {
-  MPI_Init(&argc, &argv);
-  auto lmp = new LAMMPS(argc, argv, MPI_COMM_WORLD);
-  icelattice_register(lmp);
-  (*lmp->force->bond_map)["ice/testlaw"] = &icelattice_bond_creator<BondIceTestlaw>;
-  lmp->input->file();
-  delete lmp;
-  MPI_Barrier(MPI_COMM_WORLD);
-  MPI_Finalize();
-  return 0;
+  return icelattice_main(argc, argv, [](LAMMPS_NS::LAMMPS *lmp) {
+    (*lmp->force->bond_map)["ice/testlaw"] = &icelattice_bond_creator<LAMMPS_NS::BondIceTestlaw>;
+  });
 }
