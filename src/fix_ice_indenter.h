@@ -14,6 +14,9 @@ FixStyle(ice/indenter,FixIceIndenter);
 
 #include "fix.h"
 #include "ice_contact.h"
+#include "ice_shape.h"
+
+#include <memory>
 
 namespace LAMMPS_NS {
 
@@ -48,19 +51,14 @@ class FixIceIndenter : public Fix {
   bool touches(int i, double &spring_energy);
 
  private:
-  // the structure's shape and its geometry at the start (before any move):
-  //   SEGMENT: end points a0-b0 (xy); PLANE: point p0 on it, unit normal pn (towards the
-  //   ice); CONE: axis through (p0[0], p0[1]), radius r1 at z1, r2 at z2 (z1 < z2)
-  enum Shape { SEGMENT, PLANE, CONE } shape;
-  double a0[2], b0[2];
-  double p0[3], pn[3];
-  double z1, r1, z2, r2;
+  std::unique_ptr<IceLattice::Shape> shape;    // the structure's shape (ice_shape.h)
+  const IceLattice::ShapeType *shape_type;
   IceLattice::ContactCoeff law;    // the contact law's constants
   double radius;                   // of the nodes' disks
-  double vmove[3];         // segment velocity
-  double shift[3];         // displacement of the segment so far
+  double vmove[3];         // velocity of the structure
+  double shift[3];         // displacement of the structure so far
   bigint shiftstep;        // the step at which shift applies
-  double dtlast;           // the time step the segment moves with
+  double dtlast;           // the time step the structure moves with
   double esum, fsum[4], fall[5];
   double ediss;            // this rank: energy dissipated by the dashpot and by slip so far
   int force_flag;
@@ -71,12 +69,6 @@ class FixIceIndenter : public Fix {
   int nmax_history;
 
   void current_shift(double *d) const;    // how far the structure has moved
-  // overlap R - d of the node at xi with the structure moved by d (0 when it does not
-  // touch), and then the unit normal n from the structure to the node
-  double overlap(const double *xi, const double *d, double *n) const;
-  double overlap_segment(const double *xi, const double *d, double *n) const;
-  double overlap_plane(const double *xi, const double *d, double *n) const;
-  double overlap_cone(const double *xi, const double *d, double *n) const;
   void apply(IceLattice::ContactStep step);
 };
 

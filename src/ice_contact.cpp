@@ -4,14 +4,73 @@
 
    The contact law (ice_contact.h). Dissipation of a step follows
    velocity-Verlet: the mean of the forces at its two ends over its
-   displacement.
+   displacement. The grammar of its coefficients (ContactLawParser), one
+   for pair_coeff ice/contact and fix ice/indenter.
 ------------------------------------------------------------------------- */
 
 #include "ice_contact.h"
 
+#include "utils.h"
+
 #include <cmath>
+#include <cstring>
 
 namespace IceLattice {
+
+const char ContactLawParser::GRAMMAR[] = "kn K [damp C] [mu MU] [kt KT] [limit_damping]";
+
+ContactLawParser::ContactLawParser(LAMMPS_NS::LAMMPS *lmp, const ArgParser &args, std::string usage) :
+    lmp(lmp), args(args), usage(std::move(usage))
+{
+}
+
+void ContactLawParser::need_values(const ArgParser &args, int narg, char **arg, int iarg, int n)
+{
+  if (iarg + n >= narg) args.fail(fmt::format("keyword {} needs {} value(s)", arg[iarg], n));
+}
+
+int ContactLawParser::parse(int narg, char **arg, int iarg)
+{
+  const char *key = arg[iarg];
+  if (strcmp(key, "limit_damping") == 0) {
+    law.limit_damping = true;
+    return iarg + 1;
+  }
+  double *value = nullptr;
+  std::string what;
+  ArgParser::Range range = ArgParser::NONNEG;
+  if (strcmp(key, "kn") == 0) {
+    value = &law.kn;
+    what = fmt::format("kn (normal spring, {})", unit(lmp, "stiffness"));
+    range = ArgParser::POSITIVE;
+    kn_given = true;
+  } else if (strcmp(key, "damp") == 0) {
+    value = &law.damp;
+    what = fmt::format("damp (normal dashpot, {})", unit(lmp, "damping"));
+  } else if (strcmp(key, "mu") == 0) {
+    value = &law.mu;
+    what = "mu (friction coefficient)";
+  } else if (strcmp(key, "kt") == 0) {
+    value = &kt;
+    what = fmt::format("kt (tangential spring, {})", unit(lmp, "stiffness"));
+  } else {
+    return 0;
+  }
+  need_values(args, narg, arg, iarg, 1);
+  *value = args.number(what, arg[iarg + 1], range);
+  return iarg + 2;
+}
+
+ContactCoeff ContactLawParser::coefficients() const
+{
+  if (!kn_given)
+    args.fail(fmt::format("the contact law needs its normal spring 'kn K': expected '{}'", usage));
+  ContactCoeff c = law;
+  // the tangential spring acts only with friction
+  const double k = (kt < 0.0) ? KT_PER_KN_DEFAULT * law.kn : kt;
+  c.kt = (law.mu > 0.0) ? k : 0.0;
+  return c;
+}
 
 ContactForce contact_force(const ContactCoeff &c, double delta, const double n[3], const double vr[3],
                            double *h, bool touching, double dt, ContactStep step)

@@ -203,6 +203,12 @@ void PairIceContact::allocate()
     for (int j = 0; j <= n; j++) contact[i][j] = Contact();
 }
 
+/* the syntax of pair_coeff: the contact law's grammar (ice_contact.h) and the
+   contact distance */
+
+static const std::string PAIR_COEFF_USAGE =
+    std::string("pair_coeff I J ") + IceLattice::ContactLawParser::GRAMMAR + " d D";
+
 /* pair_style ice/contact (no arguments) */
 
 void PairIceContact::settings(int narg, char **arg)
@@ -210,33 +216,51 @@ void PairIceContact::settings(int narg, char **arg)
   if (narg != 0)
     error->all(FLERR,
                "Illegal pair_style ice/contact command: it takes no arguments, got {} ('{}'); "
-               "the coefficients are set by 'pair_coeff I J kn C mu kt d'",
-               narg, arg[0]);
+               "the coefficients are set by '{}'",
+               narg, arg[0], PAIR_COEFF_USAGE);
 }
 
-/* pair_coeff I J kn C mu kt d */
+/* pair_coeff I J kn K [damp C] [mu MU] [kt KT] [limit_damping] d D */
 
 void PairIceContact::coeff(int narg, char **arg)
 {
-  if (narg != 7)
-    error->all(FLERR,
-               "Incorrect args for pair coefficients: pair style ice/contact expects "
-               "'pair_coeff I J kn C mu kt d', got {} argument(s)",
-               narg);
+  if (narg < 2)
+    error->all(FLERR, "Incorrect args for pair coefficients: pair style ice/contact expects '{}'", PAIR_COEFF_USAGE);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  using IceLattice::unit;
   const IceLattice::ArgParser args(lmp, "Pair_coeff ice/contact");
+  IceLattice::ContactLawParser law(lmp, args, PAIR_COEFF_USAGE);
   Contact c;
-  c.law.kn = args.number(fmt::format("kn (normal spring, {})", unit(lmp, "stiffness")), arg[2], args.NONNEG);
-  c.law.damp = args.number(fmt::format("C (normal dashpot, {})", unit(lmp, "damping")), arg[3], args.NONNEG);
-  c.law.mu = args.number("mu (friction coefficient)", arg[4], args.NONNEG);
-  c.law.kt = args.number(fmt::format("kt (tangential spring, {})", unit(lmp, "stiffness")), arg[5], args.NONNEG);
-  c.d = args.number(fmt::format("d (contact distance, {})", unit(lmp, "distance")), arg[6], args.POSITIVE);
+  bool d_given = false;
+  for (int iarg = 2; iarg < narg;) {
+    if (const int next = law.parse(narg, arg, iarg)) {
+      iarg = next;
+      continue;
+    }
+    if (strcmp(arg[iarg], "d") == 0) {
+      IceLattice::ContactLawParser::need_values(args, narg, arg, iarg, 1);
+      c.d = args.number(fmt::format("d (contact distance, {})", IceLattice::unit(lmp, "distance")), arg[iarg + 1],
+                        args.POSITIVE);
+      d_given = true;
+      iarg += 2;
+    } else if (utils::is_double(arg[iarg])) {
+      args.fail(fmt::format("expected a keyword, got the number '{}': the coefficients are keywords, "
+                            "'{}' (the positional form 'kn C mu kt d' of earlier versions is written "
+                            "'kn <kn> damp <C> mu <mu> kt <kt> d <d>')",
+                            arg[iarg], PAIR_COEFF_USAGE));
+    } else {
+      args.fail(fmt::format("unknown keyword '{}' (expected '{}')", arg[iarg], PAIR_COEFF_USAGE));
+    }
+  }
+  c.law = law.coefficients();
+  if (!d_given)
+    args.fail(fmt::format("the contact distance 'd D' (the sum of the two radii, {}) is required, it has no "
+                          "default: expected '{}'",
+                          IceLattice::unit(lmp, "distance"), PAIR_COEFF_USAGE));
   c.dsq = c.d * c.d;
 
   int count = 0;
@@ -344,8 +368,8 @@ double PairIceContact::init_one(int i, int j)
   if (setflag[i][j] == 0)
     error->all(FLERR,
                "Pair style ice/contact: no pair_coeff for atom types {} {} (the coefficients are not "
-               "mixed: give 'pair_coeff {} {} kn C mu kt d')",
-               i, j, i, j);
+               "mixed: give 'pair_coeff {} {} {} d D')",
+               i, j, i, j, IceLattice::ContactLawParser::GRAMMAR);
   contact[j][i] = contact[i][j];
   return contact[i][j].d;
 }

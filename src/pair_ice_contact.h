@@ -46,7 +46,6 @@ class PairIceContact : public Pair {
   double dissipated[2];       // this rank: [0] normal dashpot, [1] friction slip (J)
   class FixNeighHistory *fix_history;
   std::string history_id;     // ID of the FixNeighHistory (the tangential springs)
-  bool limit_damping;         // pair_style keyword: clip the normal force at 0
 
   void allocate();
   double *find_history(int, int, double &sign);

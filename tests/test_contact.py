@@ -14,6 +14,9 @@
 - restart: write_restart / read_restart (or a restart file written during the run) in the
   middle of contacts continues exactly as the continuous run: the tangential springs and
   the dashpot's last normal velocity are carried by the neighbour history;
+- the keyword grammar of pair_coeff (the contact law's, shared with fix ice/indenter):
+  kt defaults to kn/2, is used only with mu > 0, keywords in any order; limit_damping
+  clips F_n at 0;
 - bad input stops with an error naming the command and the argument (also a pair_coeff
   without the contact distance d, i.e. without a radius, and no pair_coeff at all).
 """
@@ -75,7 +78,7 @@ run {steps}
 # --- 1. restitution of a head-on collision ---------------------------------------------
 for zeta in (0.0, 0.1, 0.3):
     C = 2 * zeta * math.sqrt(KN * MEFF)
-    _, out = run(two_disks(f"{KN} {C} 0.3 3.0e5 {D}", every=20), wd)
+    _, out = run(two_disks(f"kn {KN} damp {C} mu 0.3 kt 3.0e5 d {D}", every=20), wd)
     rows = thermo(out)
     first, last = rows[0], rows[-1]
     ke0 = first["KinEng"]
@@ -163,7 +166,7 @@ for ratio in (1.25, 2.0):
 for zeta in (0.0, 0.2):
     C = 2 * zeta * math.sqrt(KN * MEFF)
     mu = 0.3
-    _, out = run(two_disks(f"{KN} {C} {mu} 3.0e5 {D}", y2=0.5, steps=16000, every=10), wd)
+    _, out = run(two_disks(f"kn {KN} damp {C} mu {mu} kt 3.0e5 d {D}", y2=0.5, steps=16000, every=10), wd)
     rows = thermo(out)
     first, last = rows[0], rows[-1]
     ke0 = first["KinEng"]
@@ -220,9 +223,9 @@ variable c11 equal 2*${zeta}*sqrt(1.0e6*394)
 variable c12 equal 2*${zeta}*sqrt(1.0e6*307)
 variable c22 equal 2*${zeta}*sqrt(1.0e6*252)
 pair_style ice/contact
-pair_coeff 1 1 1.0e6 ${c11} 0.3 3.0e5 1.0
-pair_coeff 1 2 1.0e6 ${c12} 0.1 3.0e5 0.9
-pair_coeff 2 2 1.0e6 ${c22} 0.1 3.0e5 0.8
+pair_coeff 1 1 kn 1.0e6 damp ${c11} mu 0.3 kt 3.0e5 d 1.0
+pair_coeff 1 2 kn 1.0e6 damp ${c12} mu 0.1 kt 3.0e5 d 0.9
+pair_coeff 2 2 kn 1.0e6 damp ${c22} mu 0.1 kt 3.0e5 d 0.8
 variable vx atom 2.0*sin(1.7*x+2.9*y+0.3)
 variable vy atom 2.0*cos(2.3*x-1.3*y)
 velocity all set v_vx v_vy 0.0 units box
@@ -265,7 +268,7 @@ neigh_modify delay 0 every 1 check yes
 
 def again(zeta):
     return "pair_style ice/contact\n" + "\n".join(
-        f"pair_coeff {t} 1.0e6 {2 * zeta * math.sqrt(1.0e6 * m)!r} {mu} 3.0e5 {d}"
+        f"pair_coeff {t} kn 1.0e6 damp {2 * zeta * math.sqrt(1.0e6 * m)!r} mu {mu} kt 3.0e5 d {d}"
         for t, m, mu, d in (("1 1", 394, 0.3, 1.0), ("1 2", 307, 0.1, 0.9), ("2 2", 252, 0.1, 0.8))) + "\n"
 
 
@@ -310,18 +313,50 @@ for zeta in (0.0, 0.2):
               f"{re['c_cp[1]']:.10g} J + {re['c_cp[2]']:.10g} J, continuous run {ce['c_cp[1]']:.10g} J + "
               f"{ce['c_cp[2]']:.10g} J")
 
-# --- 6. bad input --------------------------------------------------------------------------
-GOOD = "1.0e6 100.0 0.3 3.0e5 1.0"
+# --- 6. the contact law's grammar (shared with fix ice/indenter) ---------------------------
+def rows_of(coeff, **kw):
+    _, out = run(two_disks(coeff, **kw), wd)
+    return thermo(out)
+
+
+OBLIQUE = dict(y2=0.5, steps=16000, every=500)
+ref = rows_of(f"kn {KN} damp 200.0 mu 0.3 kt {0.5 * KN} d {D}", **OBLIQUE)
+check(rows_of(f"kn {KN} damp 200.0 mu 0.3 d {D}", **OBLIQUE) == ref,
+      "kt defaults to kn/2: the same oblique collision as with kt = 5e5 given, bit for bit")
+check(rows_of(f"d {D} mu 0.3 damp 200.0 kn {KN}", **OBLIQUE) == ref, "the keywords in any order: the same run")
+nofric = rows_of(f"kn {KN} damp 200.0 d {D}", **OBLIQUE)
+check(all(r["c_ft"] == 0.0 for r in nofric) and any(r["c_fn"] > 0.0 for r in nofric),
+      "without mu (default 0): no tangential force")
+check(rows_of(f"kn {KN} damp 200.0 mu 0 kt 3.0e5 d {D}", **OBLIQUE) == nofric,
+      "mu 0 with a kt given: the same run as without friction (kt is used only with mu > 0)")
+# limit_damping: the normal force is clipped at 0 (a strongly damped head-on collision)
+C3 = 2 * 0.3 * math.sqrt(KN * MEFF)
+free = rows_of(f"kn {KN} damp {C3} d {D}", every=5)
+clip = rows_of(f"kn {KN} damp {C3} limit_damping d {D}", every=5)
+check(min(r["c_fn"] for r in free) < 0.0 and min(r["c_fn"] for r in clip) >= 0.0 and max(r["c_fn"] for r in clip) > 0.0,
+      f"limit_damping: F_n >= 0 throughout (without it the dashpot pulls, down to {min(r['c_fn'] for r in free):.4g} N)")
+e_free, e_clip = (x[-1]["v_dvx"] / -x[0]["v_dvx"] for x in (free, clip))
+check(e_clip > e_free, f"limit_damping: the collision ends when F_n reaches 0, restitution {e_clip:.4f} "
+      f"(unclipped {e_free:.4f})")
+
+# --- 7. bad input --------------------------------------------------------------------------
+GOOD = "kn 1.0e6 damp 100.0 mu 0.3 kt 3.0e5 d 1.0"
+PC = "Pair_coeff ice/contact: "
+USAGE = "'pair_coeff I J kn K [damp C] [mu MU] [kt KT] [limit_damping] d D'"
 bad = [
-    ("pair_coeff 1 1 -1.0e6 100.0 0.3 3.0e5 1.0", "Pair_coeff ice/contact: kn (normal spring, N/m) must be >= 0, got -1.0e6"),
-    ("pair_coeff 1 1 1.0e6 -5 0.3 3.0e5 1.0", "Pair_coeff ice/contact: C (normal dashpot, N s/m) must be >= 0, got -5"),
-    ("pair_coeff 1 1 1.0e6 100.0 -0.3 3.0e5 1.0", "Pair_coeff ice/contact: mu (friction coefficient) must be >= 0, got -0.3"),
-    ("pair_coeff 1 1 1.0e6 100.0 0.3 -1 1.0", "Pair_coeff ice/contact: kt (tangential spring, N/m) must be >= 0, got -1"),
-    ("pair_coeff 1 1 1.0e6 100.0 0.3 3.0e5 0.0", "Pair_coeff ice/contact: d (contact distance, m) must be > 0, got 0.0"),
-    ("pair_coeff 1 1 1.0e6 100.0 0.3 3.0e5 -1", "Pair_coeff ice/contact: d (contact distance, m) must be > 0, got -1"),
-    ("pair_coeff 1 1 abc 100.0 0.3 3.0e5 1.0", "Pair_coeff ice/contact: kn (normal spring, N/m) must be a number, got 'abc'"),
-    ("pair_coeff 1 1 1.0e6 100.0 0.3 3.0e5", "pair style ice/contact expects 'pair_coeff I J kn C mu kt d', got 6 argument(s)"),
-    ("pair_coeff 1 1 1.0e6 100.0 0.3 3.0e5 1.0 7", "pair style ice/contact expects 'pair_coeff I J kn C mu kt d', got 8 argument(s)"),
+    ("pair_coeff 1 1 kn -1.0e6 damp 100.0 mu 0.3 kt 3.0e5 d 1.0", PC + "kn (normal spring, N/m) must be > 0, got -1.0e6"),
+    ("pair_coeff 1 1 kn 0 d 1.0", PC + "kn (normal spring, N/m) must be > 0, got 0"),
+    ("pair_coeff 1 1 kn 1.0e6 damp -5 mu 0.3 kt 3.0e5 d 1.0", PC + "damp (normal dashpot, N s/m) must be >= 0, got -5"),
+    ("pair_coeff 1 1 kn 1.0e6 damp 100.0 mu -0.3 kt 3.0e5 d 1.0", PC + "mu (friction coefficient) must be >= 0, got -0.3"),
+    ("pair_coeff 1 1 kn 1.0e6 damp 100.0 mu 0.3 kt -1 d 1.0", PC + "kt (tangential spring, N/m) must be >= 0, got -1"),
+    ("pair_coeff 1 1 kn 1.0e6 damp 100.0 mu 0.3 kt 3.0e5 d 0.0", PC + "d (contact distance, m) must be > 0, got 0.0"),
+    ("pair_coeff 1 1 kn 1.0e6 damp 100.0 mu 0.3 kt 3.0e5 d -1", PC + "d (contact distance, m) must be > 0, got -1"),
+    ("pair_coeff 1 1 kn abc damp 100.0 mu 0.3 kt 3.0e5 d 1.0", PC + "kn (normal spring, N/m) must be a number, got 'abc'"),
+    ("pair_coeff 1 1 kn 1.0e6 damp 100.0 mu 0.3 kt", PC + "keyword kt needs 1 value(s)"),
+    ("pair_coeff 1 1 kn 1.0e6 damp 100.0 mu 0.3 kt 3.0e5 d 1.0 kappa 7", PC + "unknown keyword 'kappa' (expected " + USAGE + ")"),
+    ("pair_coeff 1 1 damp 100.0 mu 0.3 kt 3.0e5 d 1.0", PC + "the contact law needs its normal spring 'kn K': expected " + USAGE),
+    # the positional form of earlier versions
+    ("pair_coeff 1 1 1.0e6 100.0 0.3 3.0e5 1.0", PC + "expected a keyword, got the number '1.0e6': the coefficients are keywords"),
 ]
 for coeff, msg in bad:
     deck = two_disks(GOOD, steps=10).replace(f"pair_coeff 1 1 {GOOD}", coeff)
@@ -344,16 +379,16 @@ for label, deck, msg in others:
         deck = deck.replace(f"pair_coeff 1 1 {GOOD}", f"pair_coeff 1 1 {GOOD}\npair_coeff 2 2 {GOOD}")
     rc, out = run(deck, wd, expect_ok=False)
     check(rc != 0 and msg in out, f"{label} stops: {msg}")
-# contacts without a radius: the contact distance d (the sum of the two radii) is the last
-# value of pair_coeff, there is no default (the atom style has no radius: atomic or bond)
+# contacts without a radius: the contact distance d (the sum of the two radii) is a
+# keyword of pair_coeff, there is no default (the atom style has no radius: atomic or bond)
 for label, deck, msg in [
     ("pair_coeff * * without d (the contact distance = the sum of the radii)",
-     two_disks(GOOD, steps=10).replace(f"pair_coeff 1 1 {GOOD}", "pair_coeff * * 1.0e6 100.0 0.3 3.0e5"),
-     "pair style ice/contact expects 'pair_coeff I J kn C mu kt d', got 6 argument(s)"),
+     two_disks(GOOD, steps=10).replace(f"pair_coeff 1 1 {GOOD}", "pair_coeff * * kn 1.0e6 damp 100.0 mu 0.3 kt 3.0e5"),
+     PC + "the contact distance 'd D' (the sum of the two radii, m) is required, it has no default"),
     ("atom_style atomic, pair_coeff without d",
      two_disks(GOOD, steps=10).replace("atom_style bond", "atom_style atomic").replace("special_bonds lj 0.0 1.0 1.0", "")
-     .replace(f"pair_coeff 1 1 {GOOD}", "pair_coeff 1 1 1.0e6 100.0 0.3 3.0e5"),
-     "pair style ice/contact expects 'pair_coeff I J kn C mu kt d', got 6 argument(s)"),
+     .replace(f"pair_coeff 1 1 {GOOD}", "pair_coeff 1 1 kn 1.0e6 damp 100.0 mu 0.3 kt 3.0e5"),
+     PC + "the contact distance 'd D' (the sum of the two radii, m) is required, it has no default"),
     ("no pair_coeff at all (no contact distance)",
      two_disks(GOOD, steps=10).replace(f"pair_coeff 1 1 {GOOD}", ""), "All pair coeffs are not set"),
 ]:

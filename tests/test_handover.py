@@ -54,7 +54,7 @@ displace_atoms right move 0.6 0.0 0.0 units box    # a gap: no contact at the st
 bond_style ice/brittle handover 1.2
 bond_coeff 1 1.0e9 0.0 ${ft}
 pair_style ice/contact
-pair_coeff 1 1 1.0e9 2.0e4 0.3 5.0e8 1.0
+pair_coeff 1 1 kn 1.0e9 damp 2.0e4 mu 0.3 kt 5.0e8 d 1.0
 comm_modify cutoff 3.0
 neighbor 0.3 bin
 neigh_modify delay 0 every 1 check ${check}

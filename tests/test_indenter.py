@@ -7,7 +7,9 @@
 - ice/drive: the driven nodes follow the (ramped) velocity exactly, its reaction force is
   the force of the ice on them, and its work equals bond + kinetic energy of an elastic
   lattice (b = 0) within 1e-3;
-- restart: a moving segment stays where it was (restarted force = continuous force).
+- restart: a moving segment stays where it was (restarted force = continuous force);
+- the contact law's keywords (the grammar of pair_coeff ice/contact): kt defaults to
+  kn/2 and is used only with mu > 0, keywords in any order.
 """
 import os
 from icetest import LATTICE, check, finish, run, thermo, workdir
@@ -139,4 +141,46 @@ touching = [s for s in steps if cont[s] != 0.0]
 check(len(steps) == 7 and touching and all(abs(cont[s] - rest[s]) <= 1e-10 * abs(cont[s]) for s in steps),
       f"moving segment after restart: force at steps {steps[0]}-{steps[-1]} equals the continuous run's within 1e-10 "
       f"(in contact at {len(touching)} of them, e.g. {cont[touching[0]] if touching else 0:.6e} N)")
+# --- the contact law's grammar (shared with pair_coeff of ice/contact) -----------
+# a node pressed onto the segment and pulled along it, with damping and friction
+SLIDE = """
+units si
+dimension 2
+boundary s s p
+atom_style atomic
+region box block -5 5 -5 5 -0.5 0.5
+create_box 1 box
+create_atoms 1 single 0.0 0.45 0.0 units box
+mass 1 788.0
+comm_modify cutoff 2.0
+fix ind all ice/indenter segment -3.0 0.0 3.0 0.0 {law}
+fix push all addforce 1.0e4 -1.0e5 0.0
+fix 1 all nve
+fix 2 all enforce2d
+velocity all set 0.5 -0.3 0.0
+timestep 1.0e-3
+thermo 50
+thermo_style custom step f_ind[1] f_ind[2] f_ind[5]
+thermo_modify format float %.17g
+run 400
+"""
+
+
+def slide(law):
+    _, out = run(SLIDE.format(law=law), wd)
+    rows = thermo(out)
+    assert len(rows) == 9, out
+    return rows
+
+
+ref = slide("kn 1.0e6 radius 0.5 damp 5.6e4 mu 0.3 kt 5.0e5")
+check(slide("kn 1.0e6 radius 0.5 damp 5.6e4 mu 0.3") == ref,
+      "kt defaults to kn/2: the same run as with kt = 5e5 given, bit for bit")
+check(slide("radius 0.5 mu 0.3 kn 1.0e6 damp 5.6e4") == ref, "the keywords in any order: the same run")
+nofric = slide("kn 1.0e6 radius 0.5 damp 5.6e4")
+check(abs(ref[-1]["f_ind[1]"]) > 1e3, f"with mu 0.3 the node feels friction (force along the segment {ref[-1]['f_ind[1]']:.6g} N)")
+check(slide("kn 1.0e6 radius 0.5 damp 5.6e4 mu 0 kt 3.0e5") == nofric and abs(nofric[-1]["f_ind[1]"]) < 1e-9,
+      "mu 0 with a kt given: no friction, the same run as without mu")
+check(slide("kn 1.0e6 radius 0.5 damp 5.6e4 mu 0.3 kt 0") == nofric, "kt 0: no tangential spring, no friction")
+
 finish()

@@ -110,14 +110,14 @@ expect("Ft = 1e400", two_atoms() + "bond_style ice/brittle\nbond_coeff 1 1e9 2.8
 expect("fix foo all ice/bond/state 2", TWO + "fix foo all ice/bond/state 2\n", ["ice/bond/state", "ICE_BOND_STATE"])
 # pair_modify shift with ice/contact
 expect("pair_modify shift", TWO.replace("create_bonds", "special_bonds lj 0.0 1.0 1.0\ncreate_bonds") +
-       "comm_modify vel yes\npair_style ice/contact\npair_coeff 1 1 1e9 0 0.3 5e8 1.0\npair_modify shift yes\nrun 0\n",
+       "comm_modify vel yes\npair_style ice/contact\npair_coeff 1 1 kn 1e9 mu 0.3 d 1.0\npair_modify shift yes\nrun 0\n",
        ["ice/contact", "pair_modify shift does not apply"])
 # a contact too stiff for the time step
 out = expect("contact kn 1e300", two_atoms(x2=1.5, special="").replace("boundary s s p", "boundary f f p")
              .replace("create_bonds single/bond 1 1 2", "") + """comm_modify vel yes
 special_bonds lj 0.0 1.0 1.0 coul 0.0 1.0 1.0
 pair_style ice/contact
-pair_coeff 1 1 1e300 0 0 0 1.0
+pair_coeff 1 1 kn 1e300 d 1.0
 bond_style zero
 bond_coeff 1 1.0
 fix n all nve
