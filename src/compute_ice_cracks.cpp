@@ -30,9 +30,9 @@ ComputeIceCracks::ComputeIceCracks(LAMMPS *lmp, int narg, char **arg) : Compute(
   if (atom->molecular != 1)
     error->all(FLERR, "Compute ice/cracks requires an atom style with bonds (e.g. atom_style bond)");
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 5;
   extvector = 0;
-  vector = new double[3];
+  vector = new double[5];
 }
 
 ComputeIceCracks::~ComputeIceCracks()
@@ -55,7 +55,8 @@ void ComputeIceCracks::compute_vector()
   int **bond_type = atom->bond_type;
   tagint **bond_atom = atom->bond_atom;
 
-  double local[3] = {0.0, 0.0, 0.0};
+  // [0] broken, [1] crack measure, [2] intact, [3] unused here, [4] broken in shear or crushing
+  double local[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int m = 0; m < num_bond[i]; m++) {
@@ -71,6 +72,7 @@ void ComputeIceCracks::compute_vector()
       if (s && s[FixIceBondState::STATUS] >= FixIceBondState::BROKEN) {
         local[0] += 1.0;
         local[1] += IceLattice::crack_measure(domain->dimension, s[FixIceBondState::R0]);
+        if (state->broken_in_shear(s)) local[4] += 1.0;
       } else {
         local[2] += 1.0;
       }
@@ -83,13 +85,16 @@ void ComputeIceCracks::compute_vector()
       const double *acc = state->accumulators(i);
       local[0] += 0.5 * acc[FixIceBondState::N_REMOVED];
       local[1] += acc[FixIceBondState::L_REMOVED];
+      local[4] += 0.5 * acc[FixIceBondState::N_REMOVED_SHEAR];
     }
     // and, for group all, those of the nodes fix ice/clear took out of the model
     if (igroup == 0) {
       local[0] += 0.5 * state->departed()[FixIceBondState::N_REMOVED];
       local[1] += state->departed()[FixIceBondState::L_REMOVED];
+      local[4] += 0.5 * state->departed()[FixIceBondState::N_REMOVED_SHEAR];
     }
   }
-  MPI_Allreduce(local, vector, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local, vector, 5, MPI_DOUBLE, MPI_SUM, world);
+  vector[3] = vector[0] - vector[4];    // broken in tension
 }
 

@@ -14,6 +14,7 @@ FixStyle(ice/bond/state,FixIceBondState);
 
 #include "fix.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,8 @@ class FixIceBondState : public Fix {
   // per-atom accumulators: energy dissipated by dashpots (and by broken elements
   // letting go) and released by breaking; bonds of the atom removed at the hand-over
   // to contacts (count) and their crack length (2-D) or area (3-D), half of each
-  // bond's to each of its atoms
-  enum { E_DAMP = 0, E_BREAK = 1, N_REMOVED = 2, L_REMOVED = 3, NACCUM = 4 };
+  // bond's to each of its atoms; of those removed, the ones broken in shear or crushing
+  enum { E_DAMP = 0, E_BREAK = 1, N_REMOVED = 2, L_REMOVED = 3, N_REMOVED_SHEAR = 4, NACCUM = 5 };
   // STATUS values; REMOVED: a broken bond handed over to pair ice/contact
   enum { UNSET = 0, INTACT = 1, BROKEN = 2, REMOVED = 3 };
   static constexpr const char *ID = "ICE_BOND_STATE";
@@ -61,6 +62,8 @@ class FixIceBondState : public Fix {
     const char *style = "";
     std::vector<std::string> values;
     bool factor[2] = {false, false};    // FACTOR_FT, FACTOR_K
+    // a broken bond with these stored values failed in shear or crushing (else in tension)
+    std::function<bool(const double *)> failed_in_shear;
   };
   void set_owner(const Owner &o) { owner = o; }
   void release_owner(class Bond *bond)
@@ -68,6 +71,7 @@ class FixIceBondState : public Fix {
     if (owner.bond == bond) owner.bond = nullptr;
   }
   const Owner &owned_by() const { return owner; }
+  bool broken_in_shear(const double *v) const { return owner.failed_in_shear && owner.failed_in_shear(v); }
   const char *made_by() const { return made_by_style.c_str(); }    // the style that made it
   void set_made_by(const char *style) { made_by_style = style; }
 

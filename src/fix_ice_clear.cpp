@@ -235,6 +235,7 @@ void FixIceClear::pre_exchange()
       const double *val = store->find(i, bond_atom[i][m]);
       const double r0 = val ? val[FixIceBondState::R0] : 0.0;
       acc[FixIceBondState::N_REMOVED] += 2.0 * share;
+      if (val && store->broken_in_shear(val)) acc[FixIceBondState::N_REMOVED_SHEAR] += 2.0 * share;
       acc[FixIceBondState::L_REMOVED] += share * IceLattice::crack_measure(dim, r0);
       if (gone) continue;    // the node's own lists go with it
       IceLattice::remove_bond(atom, store, i, bond_atom[i][m]);

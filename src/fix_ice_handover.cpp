@@ -175,10 +175,13 @@ void FixIceHandover::unpack_reverse_comm(int n, int *list, double *buf)
 // 1-2 special list; the crack it leaves is counted once per atom
 int FixIceHandover::remove_end(int i, tagint partner, double r0)
 {
+  const double *v = store->find(i, partner);
+  const bool shear = v && store->broken_in_shear(v);
   const int dropped = IceLattice::remove_bond(atom, store, i, partner) ? 1 : 0;
   if (IceLattice::remove_special(atom, i, [partner](tagint t) { return t == partner; }) > 0) {
     double *acc = store->accumulators(i);
     acc[FixIceBondState::N_REMOVED] += 1.0;
+    if (shear) acc[FixIceBondState::N_REMOVED_SHEAR] += 1.0;
     acc[FixIceBondState::L_REMOVED] += 0.5 * IceLattice::crack_measure(domain->dimension, r0);
   }
   return dropped;

@@ -63,6 +63,7 @@ void IceBondBase::make_store()
   o.values = own_values;
   o.factor[FixIceBondState::FACTOR_FT] = applies_factor[FixIceBondState::FACTOR_FT];
   o.factor[FixIceBondState::FACTOR_K] = applies_factor[FixIceBondState::FACTOR_K];
+  o.failed_in_shear = [this](const double *v) { return failed_in_shear(v); };
   store->set_owner(o);
 }
 

@@ -161,6 +161,8 @@ class IceBondBase : public Bond {
   // single(): the force (tension positive) and the stored energy of a bond of this type
   // at length r, opening at dr/dt = rdot, with the stored values s; never changes them
   virtual double single_force(int type, double r, double rdot, const double *s, double &energy) const = 0;
+  // a broken bond with the stored values s failed in shear or crushing (compute ice/cracks [5])
+  virtual bool failed_in_shear(const double * /*s*/) const { return false; }
   // the bond's factor of Ft or k (FACTOR_FT, FACTOR_K; fix ice/field), 1 without one
   double bond_factor(const double *values, int which) const { return store->factor(values, which); }
   void make_store();

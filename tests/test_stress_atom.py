@@ -33,7 +33,7 @@ def read_dump(path):
     return rows
 
 
-def stretched(sx, sy, newton, thickness):
+def stretched(sx, sy, newton, thickness, edges=False):
     dump = os.path.join(wd, f"s_{sx}_{sy}_{newton}_{thickness}.dump")
     deck = LATTICE + f"""
 fix 1 all nve
@@ -54,6 +54,9 @@ run 0
     ys = [r["y"] for r in rows.values()]
     # interior: at least 1.2 lattice spacings from every edge (6 full bonds)
     inner = [r for r in rows.values() if min(xs) + 1.2 < r["x"] < max(xs) - 1.2 and min(ys) + 1.2 < r["y"] < max(ys) - 1.2]
+    if edges:    # the nodes of the bottom and top rows, away from the ends
+        return inner, [r for r in rows.values() if min(xs) + 1.2 < r["x"] < max(xs) - 1.2
+                       and (r["y"] < min(ys) + 0.1 or r["y"] > max(ys) - 0.1)]
     return inner
 
 
@@ -94,6 +97,16 @@ print(f"uniaxial strain {EPS}: sigma_xx = {inner[0]['c_s[1]']:.8g} (lattice {sxx
 check(err < 1e-9, "uniaxial strain: the lattice's sigma_xx, sigma_yy within 1e-9 at every interior node")
 check(abs(sxx / fxx - 1) < 2 * EPS and abs(syy / fyy - 1) < 2 * EPS,
       "uniaxial strain: sigma_xx = E/(1-nu^2) eps, sigma_yy = nu sigma_xx to O(eps) (E h = 2k/sqrt(3), nu = 1/3)")
+
+# uniaxial stress along the free edges (e_yy = -nu e_xx, nu = 1/3): the edge nodes, with
+# 4 of 6 bonds, have the stress of the nodes inside (their cell is a whole cell)
+inner, edge = stretched(1 + EPS, 1 - EPS / 3.0, "on", 1.0, edges=True)
+ref = sum(r["c_s[1]"] for r in inner) / len(inner)
+err = max(abs(r["c_s[1]"] - ref) for r in edge) / ref
+yy = max(abs(r["c_s[2]"]) for r in edge + inner) / ref
+print(f"uniaxial stress {EPS} along the edges: sigma_xx inside {ref:.8g} Pa (E eps = {2 / math.sqrt(3) * K * EPS:.8g}), "
+      f"{len(edge)} edge nodes within {err:.1e} of it, |sigma_yy| <= {yy:.1e} of it")
+check(len(edge) > 10 and err < EPS and yy < EPS, "uniaxial stress along a free edge: the edge nodes have the stress inside (to O(eps))")
 
 thin = stretched(1 + EPS, 1 + EPS, "on", 0.5)
 want = 2.0 * exact(1 + EPS, 1 + EPS)[0]
