@@ -10,6 +10,7 @@
 #define ICELATTICE_STYLES_H
 
 #include "bond_ice_brittle.h"
+#include "bond_ice_coulomb.h"
 #include "bond_ice_softening.h"
 #include "bond_ice_viscoelastic.h"
 #include "compute_ice_bond_local.h"
@@ -34,6 +35,8 @@
 // ICE_BOND / ICE_PAIR / ICE_FIX / ICE_COMPUTE (style name, class, one-line description)
 #define ICELATTICE_STYLES                                                                 \
   ICE_BOND("ice/brittle", LAMMPS_NS::BondIceBrittle, "brittle spring-dashpot ice element") \
+  ICE_BOND("ice/coulomb", LAMMPS_NS::BondIceCoulomb,                                      \
+           "element failing on the stress at the bond: tension cut-off, Coulomb envelope, crushing") \
   ICE_BOND("ice/softening", LAMMPS_NS::BondIceSoftening,                                  \
            "brittle element with a softening branch of given work of fracture")            \
   ICE_BOND("ice/viscoelastic", LAMMPS_NS::BondIceViscoelastic,                              \

@@ -21,6 +21,7 @@
 
 #include "comm.h"
 #include "error.h"
+#include "ice_softening_branch.h"
 #include "update.h"
 
 #include <algorithm>
@@ -35,23 +36,8 @@ namespace {
 // the element's own value per bond: the largest stretch its spring has reached
 enum { U_MAX = Store::OWN };
 
-// Energy dissipated by an element whose largest stretch is u (u_t < u <= u_f): the
-// area under the loading curve up to u minus the energy the secant would give back.
-inline double damage_energy(double u, double ut, double uf, double ft)
-{
-  if (u <= ut) return 0.0;
-  const double fu = ft * (uf - u) / (uf - ut);
-  return 0.5 * ft * ut + 0.5 * (ft + fu) * (u - ut) - 0.5 * fu * u;
-}
-
-// The spring's force at stretch u below the end of the branch (u < u_f) for the largest
-// stretch um reached so far: elastic, on the softening branch, or on the secant
-inline double spring_force(double u, double um, double ut, double uf, double k, double ft)
-{
-  if (u > ut && u >= um) return ft * (uf - u) / (uf - ut);                // softening
-  if (um > ut && u > 0.0) return ft * (uf - um) / ((uf - ut) * um) * u;    // secant
-  return k * u;    // elastic, or a damaged element in compression: the full spring
-}
+using IceLattice::damage_energy;
+using IceLattice::spring_force;
 
 // The force law. DASHPOT: some bond type has b > 0; TALLY: a compute ice/energy wants
 // the dissipated energy of this step; FIELD: per-bond factors of Ft and k (fix ice/field;

@@ -118,7 +118,7 @@ void FixIceAtomValues::end_loop()
   if (force->newton_bond) IceLattice::reverse_comm_fix(comm, this, width);
   const int nlocal = atom->nlocal;
   for (std::size_t k = 0; k < quantities.size(); k++)
-    for (int i = 0; i < nlocal; i++) quantities[k]->finish(rows[i] + offsets[k]);
+    for (int i = 0; i < nlocal; i++) quantities[k]->finish(i, rows[i] + offsets[k]);
 }
 
 void FixIceAtomValues::grow_arrays(int nmax)

@@ -25,8 +25,8 @@ class AtomQuantity {
   // length; q1, q2 the rows of the two atoms, nullptr for an atom whose part another
   // rank adds (newton_bond off, ghost atom)
   virtual void tally(const BondView &b, double r0, const double *f1, double *q1, double *q2) const = 0;
-  // an owned atom's row once every bond's part is in it
-  virtual void finish(double * /*q*/) const {}
+  // owned atom i's row once every bond's part is in it
+  virtual void finish(int /*i*/, double * /*q*/) const {}
 };
 
 }    // namespace IceLattice

@@ -53,7 +53,7 @@ class NodeStress : public AtomQuantity {
         q[nc + 1] += 1.0;
       }
   }
-  void finish(double *q) const override
+  void finish(int /*i*/, double *q) const override
   {
     const int nc = ncomp();
     // the whole cell: the bonds' shares scaled to the 6 (2-D) or 12 (3-D) of a full node
