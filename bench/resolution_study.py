@@ -45,11 +45,13 @@ DECK = os.path.join(ROOT, "examples", "indentation", "in.indentation")
 MATERIALS = {"old": (os.path.join(ROOT, "potentials", "sea_ice.brittle"), {}),
              "gf": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {}),
              "gfs": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {"ice_rule": "strength"}),
-             "gf02": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {"sigt": "0.2e6"})}
+             "gf02": (os.path.join(ROOT, "potentials", "sea_ice_gf.brittle"), {"sigt": "0.2e6"}),
+             "coulomb": (os.path.join(ROOT, "potentials", "sea_ice.coulomb"), {})}
 LABEL = {"old": "sea_ice.brittle (Ft = sigma_t l h)",
          "gf": "sea_ice_gf.brittle (default: ice_rule toughness)",
          "gfs": "sea_ice_gf.brittle, ice_rule strength",
-         "gf02": "sea_ice_gf.brittle, sigma_t 0.2 MPa (l_ch = 1.56 m)"}
+         "gf02": "sea_ice_gf.brittle, sigma_t 0.2 MPa (l_ch = 1.56 m)",
+         "coulomb": "sea_ice.coulomb (bond_style ice/coulomb)"}
 SHEET = (50.0, 51.9615)    # the deck's sheet (m): its -var lx, ly defaults
 SEEDS = [4871, 11, 22, 33, 44, 55, 66, 77]
 LOOP = re.compile(r"^Loop time of\s+([0-9.eE+-]+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms", re.M)

@@ -5,7 +5,7 @@ if(NOT ICE_PYTHON)
   find_program(ICE_PYTHON NAMES python3 REQUIRED)
 endif()
 
-set(ICE_TESTS stress_atom uniaxial energy break cracks restart mpi bad_input viscoelastic viscoelastic_lattice clear energy_balance indenter indentation stability buoyancy extremes contact handover ridge ridge_layer similarity sustained field silent softening gf_material indenter3d lattice3d flexure 3d_invariance slope standoff)
+set(ICE_TESTS stress_atom coulomb uniaxial energy break cracks restart mpi bad_input viscoelastic viscoelastic_lattice clear energy_balance indenter indentation stability buoyancy extremes contact handover ridge ridge_layer similarity sustained field silent softening gf_material indenter3d lattice3d flexure 3d_invariance slope standoff)
 set(_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 if(ICELATTICE_TEST_LMP)
   # the same tests against another LAMMPS, which loads the plugin with `plugin load`
