@@ -8,6 +8,8 @@ Runs bench/in.bondbench (an intact 2-D triangular lattice, default 240 x 200 =
   brittle b=0       bond_style ice/brittle, dashpot off
   brittle b=2.8e4   bond_style ice/brittle, dashpot on (needs ghost velocities)
   softening b=0     bond_style ice/softening, Ft = 4e5 N, W = 200 J (elastic throughout)
+  coulomb b=0       bond_style ice/coulomb, sea_ice.coulomb's strengths (elastic throughout;
+                    with the node and patch stresses it reads)
   viscoelastic      bond_style ice/viscoelastic, k = 1e9, B = 19 MN s^(1/3) m^(-1/3), n = 3,
                     at its default tol (1e-6) and at each tol of --tols (default 1e-12 1e-9)
 
@@ -106,13 +108,14 @@ def main():
         ("ice/brittle b=0", {"style": "ice/brittle", "b": 0}),
         (f"ice/brittle b={args.b}", {"style": "ice/brittle", "b": args.b}),
         ("ice/softening b=0", {"style": "ice/softening", "b": 0}),
+        ("ice/coulomb b=0", {"style": "ice/coulomb", "b": 0}),
         ("ice/viscoelastic B=1.9e7", {"style": "ice/viscoelastic", "b": 0}),
     ] + [(f"ice/viscoelastic tol {t}", {"style": "ice/viscoelastic", "b": 0, "tol": t})
          for t in args.tols.split()]
     binary = {name: lmp for name, _ in cases}
     if args.baseline:
         base = find_lmp(args.baseline)
-        cases += [(name + " [baseline]", v) for name, v in cases if v["style"] != "harmonic"]
+        cases += [(name + " [baseline]", v) for name, v in cases if v["style"] not in ("harmonic", "ice/coulomb")]
         binary.update({name: base for name, _ in cases if name.endswith(" [baseline]")})
     common = {"nx": args.nx, "ny": args.ny, "steps": args.steps}
     times = {name: [] for name, _ in cases}

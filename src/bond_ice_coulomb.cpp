@@ -49,21 +49,10 @@ namespace {
 enum { MODE = 0, F0 = 1, U0 = 2, UH = 3, NOWN = 4 };
 enum { ELASTIC = 0, SOFTENING = 1, CRUSHED = 2 };
 
-// principal stresses s1 >= s3 of the symmetric stress s (NodeStress columns: xx yy xy
-// in 2-D, xx yy zz xy xz yz in 3-D) and the unit direction n1 of s1
-inline void principal(int dim, const double *s, double &s1, double &s3, double n1[3])
+// principal stresses s1 >= s3 of the symmetric 3-D stress s (xx yy zz xy xz yz) and the
+// unit direction n1 of s1
+inline void principal3(const double *s, double &s1, double &s3, double n1[3])
 {
-  if (dim == 2) {
-    const double c = 0.5 * (s[0] + s[1]), d = 0.5 * (s[0] - s[1]);
-    const double radius = sqrt(d * d + s[2] * s[2]);
-    s1 = c + radius;
-    s3 = c - radius;
-    const double th = 0.5 * atan2(2.0 * s[2], s[0] - s[1]);
-    n1[0] = cos(th);
-    n1[1] = sin(th);
-    n1[2] = 0.0;
-    return;
-  }
   const double a[3][3] = {{s[0], s[3], s[4]}, {s[3], s[1], s[5]}, {s[4], s[5], s[2]}};
   const double p1 = s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
   const double q = (s[0] + s[1] + s[2]) / 3.0;
@@ -177,16 +166,31 @@ template <bool DASHPOT, bool TALLY> struct CoulombLaw {
       return f;
     }
 
-    // elastic: does the stress at the bond reach the envelope?
+    // elastic: does the stress at the bond reach the envelope? Its principal stresses
+    // s1 >= s3, and whether the bond lies within 60 degrees of the direction of s1
     const double spring = c.k * u;
     const double *q1 = stress->input(bond.i1, offset), *q2 = stress->input(bond.i2, offset);
-    double sb[6];
-    const int nc = (dim == 3) ? 6 : 3;
-    for (int k = 0; k < nc; k++) sb[k] = 0.5 * (q1[k] + q2[k]) * c.inv_h;
-    double s1, s3, n1[3];
-    principal(dim, sb, s1, s3, n1);
-    const double along = fabs(bond.del[0] * n1[0] + bond.del[1] * n1[1] + bond.del[2] * n1[2]) * bond.rinv;
-    if (spring > 0.0 && s1 >= c.sigt && along >= 0.5) {
+    double s1, s3;
+    bool along;
+    if (dim == 2) {
+      const double sxx = 0.5 * (q1[0] + q2[0]) * c.inv_h, syy = 0.5 * (q1[1] + q2[1]) * c.inv_h;
+      const double sxy = 0.5 * (q1[2] + q2[2]) * c.inv_h;
+      const double mid = 0.5 * (sxx + syy), half = 0.5 * (sxx - syy);
+      const double radius = sqrt(half * half + sxy * sxy);
+      s1 = mid + radius;
+      s3 = mid - radius;
+      // the normal stress along the bond is s1 cos^2 + s3 sin^2 of its angle to n1:
+      // within 60 degrees where it is at least s3 + (s1 - s3)/4
+      const double ex = bond.del[0] * bond.rinv, ey = bond.del[1] * bond.rinv;
+      const double snn = sxx * ex * ex + syy * ey * ey + 2.0 * sxy * ex * ey;
+      along = snn >= s3 + 0.5 * radius;
+    } else {
+      double sb[6], n1[3];
+      for (int k = 0; k < 6; k++) sb[k] = 0.5 * (q1[k] + q2[k]);
+      principal3(sb, s1, s3, n1);
+      along = fabs(bond.del[0] * n1[0] + bond.del[1] * n1[1] + bond.del[2] * n1[2]) * bond.rinv >= 0.5;
+    }
+    if (spring > 0.0 && s1 >= c.sigt && along) {
       // fails in tension: softening from here, or broken where the work of fracture is
       // below the elastic energy it holds (a spacing coarser than the process zone)
       const double w = c.w_per_crack * IceLattice::crack_measure(dim, r0[n]);

@@ -33,25 +33,19 @@ class NodeStress : public AtomQuantity {
   {
     const double *d = b.del;
     // -(1/2) del (x) f1, the same for both atoms (del and f change sign together)
-    double w[6];
-    w[0] = -0.5 * d[0] * f1[0];
-    w[1] = -0.5 * d[1] * f1[1];
     if (dim == 3) {
-      w[2] = -0.5 * d[2] * f1[2];
-      w[3] = -0.25 * (d[0] * f1[1] + d[1] * f1[0]);
-      w[4] = -0.25 * (d[0] * f1[2] + d[2] * f1[0]);
-      w[5] = -0.25 * (d[1] * f1[2] + d[2] * f1[1]);
+      const double w[6] = {-0.5 * d[0] * f1[0], -0.5 * d[1] * f1[1], -0.5 * d[2] * f1[2],
+                           -0.25 * (d[0] * f1[1] + d[1] * f1[0]), -0.25 * (d[0] * f1[2] + d[2] * f1[0]),
+                           -0.25 * (d[1] * f1[2] + d[2] * f1[1])};
+      const double share = r0 * r0 * r0 * (1.0 / (12.0 * 1.4142135623730951));
+      add(q1, w, 6, share);
+      add(q2, w, 6, share);
     } else {
-      w[2] = -0.25 * (d[0] * f1[1] + d[1] * f1[0]);
+      const double w[3] = {-0.5 * d[0] * f1[0], -0.5 * d[1] * f1[1], -0.25 * (d[0] * f1[1] + d[1] * f1[0])};
+      const double share = r0 * r0 * 0.14433756729740643;    // sqrt(3)/12
+      add(q1, w, 3, share);
+      add(q2, w, 3, share);
     }
-    const double share = (dim == 3) ? r0 * r0 * r0 / (12.0 * 1.4142135623730951) : r0 * r0 * 0.14433756729740643;
-    const int nc = ncomp();
-    for (double *q : {q1, q2})
-      if (q) {
-        for (int k = 0; k < nc; k++) q[k] += w[k];
-        q[nc] += share;
-        q[nc + 1] += 1.0;
-      }
   }
   void finish(int /*i*/, double *q) const override
   {
@@ -64,6 +58,13 @@ class NodeStress : public AtomQuantity {
 
  private:
   int dim;
+  static void add(double *q, const double *w, int nc, double share)
+  {
+    if (!q) return;
+    for (int k = 0; k < nc; k++) q[k] += w[k];
+    q[nc] += share;
+    q[nc + 1] += 1.0;
+  }
 };
 
 }    // namespace IceLattice
