@@ -18,7 +18,7 @@ Parameters (environment; defaults in brackets):
   ORIENTS   0 and/or 90 ["0 90"]
   CONFINE   confining pressures (Pa) ["0"]
   LX, LY    block width and height (m) [30, 26]
-  RATE      axial strain rate (1/s) [1e-3]
+  RATE      axial strain rate (1/s) [5e-4]
   EMAXC, EMAXT  largest axial strain in compression, tension [0.004, 0.0015]
   STOPDROP  end a run once the stress has fallen below STOPDROP x its peak [0.5]
   LMP       the LAMMPS binary [../../build/lmp_ice]; JOBS runs at a time [1]
@@ -62,13 +62,13 @@ loads = env("LOADS", "compression tension").split()
 orients = env("ORIENTS", "0 90").split()
 confines = env("CONFINE", "0").split()
 lx, ly = env("LX", "30"), env("LY", "26")
-rate = env("RATE", "1e-3")
+rate = env("RATE", "5e-4")
 emax = {"compression": env("EMAXC", "0.004"), "tension": env("EMAXT", "0.0015")}
 stopdrop = env("STOPDROP", "0.5")
 lmp = env("LMP", "../../build/lmp_ice").split()
 jobs = int(env("JOBS", "1"))
 
-PEAK = re.compile(r"^ICELATTICE uniaxial: peak stress = (\S+) Pa \(\w+, at \|axial strain\| (\S+)\)", re.M)
+PEAK = re.compile(r"^ICELATTICE uniaxial: peak stress = (\S+) Pa \(\w+, at \|axial strain\| (\S+);", re.M)
 RATIO = re.compile(r"^ICELATTICE uniaxial: peak_over_sigt = (\S+) \(peak stress / ice_sigt, ice_sigt = (\S+) Pa\)", re.M)
 BLOCK = re.compile(r"^ICELATTICE uniaxial block: (\d+) x (\d+) nodes.*time step (\S+) s", re.M)
 CRACKS = re.compile(r"^ICELATTICE uniaxial: end of loading: stress = (\S+) axial = (\S+)", re.M)
