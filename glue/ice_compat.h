@@ -27,6 +27,15 @@ template <class C> inline void reverse_comm(LAMMPS_NS::Comm *comm, C *client)
 #endif
 }
 
+template <class C> inline void forward_comm(LAMMPS_NS::Comm *comm, C *client)
+{
+#ifdef ICELATTICE_COMM_2021
+  comm->forward_comm_compute(client);
+#else
+  comm->forward_comm(client);
+#endif
+}
+
 template <class F> inline void reverse_comm_fix(LAMMPS_NS::Comm *comm, F *fix, int size)
 {
 #ifdef ICELATTICE_COMM_2021

@@ -16,6 +16,8 @@
 #include "compute_ice_cracks.h"
 #include "compute_ice_cracks_atom.h"
 #include "compute_ice_energy.h"
+#include "compute_ice_fragment_atom.h"
+#include "compute_ice_fragments.h"
 #include "compute_ice_stress_atom.h"
 #include "fix_ice_atom_values.h"
 #include "fix_ice_bond_state.h"
@@ -53,7 +55,9 @@
   ICE_COMPUTE("ice/cracks/atom", LAMMPS_NS::ComputeIceCracksAtom, "broken bonds per atom")    \
   ICE_COMPUTE("ice/energy", LAMMPS_NS::ComputeIceEnergy, "energy dissipated by ice bonds")       \
   ICE_COMPUTE("ice/stress/atom", LAMMPS_NS::ComputeIceStressAtom, "stress at each node from its bonds") \
-  ICE_COMPUTE("ice/bond/local", LAMMPS_NS::ComputeIceBondLocal, "per-bond strength, stiffness, r0, state")
+  ICE_COMPUTE("ice/bond/local", LAMMPS_NS::ComputeIceBondLocal, "per-bond strength, stiffness, r0, state") \
+  ICE_COMPUTE("ice/fragment/atom", LAMMPS_NS::ComputeIceFragmentAtom, "fragment ID of each node from the intact bonds") \
+  ICE_COMPUTE("ice/fragments", LAMMPS_NS::ComputeIceFragments, "fragment counts, sizes and size distribution")
 
 template <class T> LAMMPS_NS::Bond *icelattice_bond_creator(LAMMPS_NS::LAMMPS *lmp)
 {
