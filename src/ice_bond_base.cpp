@@ -79,12 +79,15 @@ void IceBondBase::settings(int narg, char **arg)
 {
   // a bond_style command without a keyword restores its default
   handover_factor = FixIceHandover::FACTOR_DEFAULT;
+  broken_types = IceLattice::BrokenTypes();
   reset_keywords();
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal bond_style {} command: keyword {} needs a value (allowed: {})",
-                 style_name, arg[iarg], allowed_keywords());
-    if (strcmp(arg[iarg], "handover") == 0) {
+                 style_name, arg[iarg], allowed());
+    if (strcmp(arg[iarg], "broken") == 0) {
+      iarg += broken_types.parse(lmp, style_name, narg - iarg, arg + iarg) - 2;
+    } else if (strcmp(arg[iarg], "handover") == 0) {
       const double f = IceLattice::ArgParser(lmp, fmt::format("Bond_style {}", style_name))
                            .number("handover (a multiple of the rest length r0)", arg[iarg + 1]);
       if (f < 1.0)
@@ -93,7 +96,7 @@ void IceBondBase::settings(int narg, char **arg)
       handover_factor = f;
     } else if (!parse_keyword(arg[iarg], arg[iarg + 1])) {
       error->all(FLERR, "Illegal bond_style {} command: unknown keyword '{}' (allowed: {})", style_name,
-                 arg[iarg], allowed_keywords());
+                 arg[iarg], allowed());
     }
   }
 }
@@ -101,12 +104,15 @@ void IceBondBase::settings(int narg, char **arg)
 void IceBondBase::write_restart_settings(FILE *fp)
 {
   fwrite(&handover_factor, sizeof(double), 1, fp);
+  fwrite(&broken_types.first, sizeof(int), 1, fp);
 }
 
 void IceBondBase::read_restart_settings(FILE *fp)
 {
   if (comm->me == 0) utils::sfread(FLERR, &handover_factor, sizeof(double), 1, fp, nullptr, error);
+  if (comm->me == 0) utils::sfread(FLERR, &broken_types.first, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&handover_factor, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&broken_types.first, 1, MPI_INT, 0, world);
   // read_restart makes the bond style before it reads the atoms: the store made by the
   // constructor is made again at init, when the atoms' stored values are there
   if (store) store->mark_made_before_restart_atoms();
@@ -141,6 +147,7 @@ void IceBondBase::read_step(FILE *fp)
 void IceBondBase::init_style()
 {
   check_atom_style();
+  broken_types.check_types(lmp, style_name);
   check_not_hybrid();
   check_ghost_velocity();
   Pair *contact = find_contacts();
@@ -437,7 +444,12 @@ void IceBondBase::compute(int eflag, int vflag)
   atom_values = FixIceAtomValues::find(lmp);
   if (atom_values && atom_values->empty()) atom_values = nullptr;
   if (atom_values) atom_values->begin_loop();
+  if (broken_types.on()) {    // broken type N: the broken types' coefficients (fix adapt), data-file bonds
+    broken_types.copy_coeffs(lmp, coeff_arrays, setflag);
+    if (neighbor->ago == 0) broken_types.mark_broken(lmp, store);
+  }
   if (neighbor->nbondlist > 0) compute_bonds();
+  broken_types.retype(lmp, store);    // the bonds that broke in this step get their broken type
   if (atom_values) atom_values->end_loop();
 }
 
@@ -526,9 +538,19 @@ void IceBondBase::coeff(int narg, char **arg)
   }
   check_coeff(one.data(), arg);
   for (int i = ilo; i <= ihi; i++) {
+    if (broken_types.is_broken(i)) {    // its intact type's values (as write_data writes them), or none
+      const int t = broken_types.intact_of(i);
+      for (int c = 0; c < ncoeff; c++)
+        if (!setflag[t] || (*coeff_specs[c].values)[t] != one[c])
+          error->all(FLERR, "Bond_coeff {}: bond type {} is the broken type of type {} (bond_style {} broken type {}): "
+                     "it takes type {}'s coefficients; set those with bond_coeff {}",
+                     style_name, i, t, style_name, broken_types.first, t, t);
+      continue;
+    }
     for (int c = 0; c < ncoeff; c++) (*coeff_specs[c].values)[i] = one[c];
     setflag[i] = 1;
   }
+  broken_types.copy_coeffs(lmp, coeff_arrays, setflag);
 }
 
 void IceBondBase::write_restart(FILE *fp)

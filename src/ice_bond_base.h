@@ -13,6 +13,7 @@
 #include "fix_ice_handover.h"
 #include "force.h"
 #include "ice_args.h"
+#include "ice_broken_type.h"
 #include "ice_bond_view.h"
 #include "neighbor.h"
 
@@ -117,6 +118,7 @@ class IceBondBase : public Bond {
   bigint laststep;             // the step of the last force computation (-1: none yet)
   double lastdt;               // and the time step it advanced the state by
   double handover_factor;      // bond_style keyword handover
+  IceLattice::BrokenTypes broken_types;    // bond_style keyword broken type N
 
   // the style's force computation: builds its law and calls bond_loop(law)
   virtual void compute_bonds() = 0;
@@ -184,6 +186,7 @@ class IceBondBase : public Bond {
 
   std::vector<CoeffSpec> coeff_specs;
   std::vector<double *> coeff_arrays;    // owned here; the style's members point at them
+  std::string allowed() const { return std::string(allowed_keywords()) + ", broken type N"; }
   void allocate();
   template <class Law, bool EVFLAG, bool NEWTON_BOND, bool HANDOVER, bool QUANTITIES>
   void bond_loop_for(const Law &law);

@@ -5,7 +5,7 @@ if(NOT ICE_PYTHON)
   find_program(ICE_PYTHON NAMES python3 REQUIRED)
 endif()
 
-set(ICE_TESTS stress_atom uniaxial energy break cracks restart mpi bad_input viscoelastic viscoelastic_lattice clear energy_balance indenter indentation stability buoyancy extremes contact handover ridge ridge_layer similarity sustained field silent softening gf_material indenter3d lattice3d flexure 3d_invariance slope standoff fragments)
+set(ICE_TESTS stress_atom uniaxial energy break cracks restart mpi bad_input viscoelastic viscoelastic_lattice clear energy_balance indenter indentation stability buoyancy extremes contact handover ridge ridge_layer similarity sustained field silent softening gf_material indenter3d lattice3d flexure 3d_invariance slope standoff fragments lammps_tools)
 set(_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 if(ICELATTICE_TEST_LMP)
   # the same tests against another LAMMPS, which loads the plugin with `plugin load`
@@ -33,6 +33,7 @@ set_tests_properties(ridge PROPERTIES PROCESSORS 2)
 set_tests_properties(flexure PROPERTIES PROCESSORS 2)
 set_tests_properties(3d_invariance PROPERTIES PROCESSORS 2)
 set_tests_properties(fragments PROPERTIES PROCESSORS 2)
+set_tests_properties(lammps_tools PROPERTIES PROCESSORS 2)
 
 # LAMMPS's own bond-style unit test on ice/brittle and ice/viscoelastic (tests/harness/)
 add_subdirectory(harness)

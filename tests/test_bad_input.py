@@ -69,6 +69,14 @@ cases += [
      ["ice/brittle", "cannot be a sub-style of bond_style hybrid"]),
     ("handover below 1", BOND + "bond_style ice/brittle handover 0.5\n", ["ice/brittle", "handover", ">= 1"]),
     ("unknown bond_style keyword", BOND + "bond_style ice/brittle heal yes\n", ["ice/brittle", "unknown keyword 'heal'"]),
+    ("broken type below 2", BOND + "bond_style ice/brittle broken type 1\n", ["ice/brittle", "broken type N needs a whole number N >= 2", "'1'"]),
+    ("broken type not a number", BOND + "bond_style ice/brittle broken type two\n", ["ice/brittle", "broken type N needs a whole number", "'two'"]),
+    ("broken without type", BOND + "bond_style ice/brittle broken 2\n", ["ice/brittle", "broken type N"]),
+    ("broken type: the box has too few bond types", BOND + "bond_style ice/brittle broken type 2\nbond_coeff 1 1e9 0 1e5\nrun 0\n",
+     ["ice/brittle broken type 2", "needs exactly 2 bond types, it has 1"]),
+    ("broken type: bond_coeff for the broken type", BASE.format(style="bond", bondtypes="bond/types 2 extra/bond/per/atom 1")
+     + "create_bonds single/bond 1 1 2\nbond_style ice/brittle broken type 2\nbond_coeff 2 1e9 0 1e5\n",
+     ["Bond_coeff ice/brittle", "bond type 2 is the broken type of type 1", "bond_coeff 1"]),
     ("break: neither total nor spring", BOND + "bond_style ice/brittle break force\n", ["ice/brittle", "break must be total or spring", "force"]),
     ("break is a keyword of ice/brittle only", BOND + "bond_style ice/viscoelastic break spring\n", ["ice/viscoelastic", "unknown keyword 'break'"]),
     ("ice/brittle, then ice/viscoelastic in one input", BOND + "bond_style ice/brittle\nbond_coeff 1 1e9 0 1e5\nrun 0\n"
