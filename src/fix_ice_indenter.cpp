@@ -26,8 +26,10 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "fix_ice_bond_state.h"
 #include "ice_args.h"
 #include "memory.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include <cmath>
@@ -36,9 +38,17 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+// a node radius above RADIUS_MAX l (l: the lattice spacing) is not a node's disk (a
+// radius in the wrong units, or the spacing's); above l the disks of bonded
+// neighbours overlap: a warning
+static constexpr double RADIUS_MAX = 5.0;
+// a node in contact moving relative to the structure faster than BLOWUP_SPEED
+// min(R, l) sqrt(kn/m) (1000 x the contact's speed scale): the run has gone unstable
+static constexpr double BLOWUP_SPEED = 1000.0;
+
 FixIceIndenter::FixIceIndenter(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), shape_type(nullptr), radius(-1.0), shiftstep(0), esum(0.0), ediss(0.0), force_flag(0),
-    history(nullptr), nmax_history(0)
+    history(nullptr), nmax_history(0), spacing(0.0), blowup_length(0.0)
 {
   const IceLattice::ArgParser args(lmp, "Fix ice/indenter");
   const std::string usage =
@@ -137,7 +147,86 @@ void FixIceIndenter::init()
 
 void FixIceIndenter::setup(int /*vflag*/)
 {
+  check_setup();
   apply(IceLattice::ContactStep::REPEAT);    // the forces of the current step again
+}
+
+/* ----------------------------------------------------------------------
+   at each setup: the node radius against the lattice spacing (a radius in
+   the wrong units puts every node deep into the structure: forces of kn R,
+   kinetic energies of orders of magnitude more than any work done), and
+   the time step against the contact's critical one, 2 sqrt(m/kn) for the
+   lightest node against the rigid structure (damping: C dt / m < 2)
+------------------------------------------------------------------------- */
+
+void FixIceIndenter::check_setup()
+{
+  // l: the mean length of the intact bonds with an atom in the group, now
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **x = atom->x;
+  FixIceBondState *store = FixIceBondState::find(lmp);
+  const unsigned char *status = store ? store->status_list() : nullptr;
+  double local[2] = {0.0, 0.0}, sum[2];
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    const int i1 = neighbor->bondlist[n][0], i2 = neighbor->bondlist[n][1];
+    if (neighbor->bondlist[n][2] <= 0 || !((mask[i1] | mask[i2]) & groupbit)) continue;
+    if (status && status[n] != FixIceBondState::INTACT) continue;
+    const double dx = x[i1][0] - x[i2][0], dy = x[i1][1] - x[i2][1], dz = x[i1][2] - x[i2][2];
+    local[0] += sqrt(dx * dx + dy * dy + dz * dz);
+    local[1] += 1.0;
+  }
+  MPI_Allreduce(local, sum, 2, MPI_DOUBLE, MPI_SUM, world);
+  spacing = (sum[1] > 0.0) ? sum[0] / sum[1] : 0.0;
+  blowup_length = (spacing > 0.0) ? MIN(radius, spacing) : radius;
+  if (spacing > 0.0 && radius > RADIUS_MAX * spacing)
+    error->all(FLERR,
+               "Fix ice/indenter {}: the node radius R = {:.4g} is {:.3g} times the lattice spacing l = {:.4g} "
+               "(the mean length of the group's intact bonds): every node would overlap the structure by up to R "
+               "and be pushed with up to kn R = {:.4g} (force units). R is the radius of a node's disk, in the "
+               "length units of the run, typically l/2",
+               id, radius, radius / spacing, spacing, law.kn * radius);
+  if (spacing > 0.0 && radius > spacing && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix ice/indenter {}: the node radius R = {:.4g} is larger than the lattice spacing l = {:.4g}: "
+                   "the disks of bonded neighbours overlap (typically R = l/2)",
+                   id, radius, spacing);
+
+  // nodes that start deep in the structure (placed inside the ice): their springs'
+  // energy turns into kinetic energy
+  double moved[3], nrm[3], deep[2] = {0.0, 0.0}, alldeep[2];
+  current_shift(moved);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double delta = shape->overlap(x[i], moved, radius, nrm);
+    if (delta > 0.5 * radius) {
+      deep[0] += 1.0;
+      deep[1] += 0.5 * law.kn * delta * delta;
+    }
+  }
+  MPI_Allreduce(deep, alldeep, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (alldeep[0] > 0.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix ice/indenter {}: {:.0f} node(s) overlap the structure by more than R/2 at the setup (step {}): "
+                   "the structure is inside the ice; their contact springs hold {:.4g} (energy units), which the "
+                   "run turns into kinetic energy",
+                   id, alldeep[0], update->ntimestep, alldeep[1]);
+
+  // the critical time step of the lightest node on the structure's spring
+  double mlocal = HUGE_VAL, mmin = HUGE_VAL;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) mlocal = MIN(mlocal, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
+  MPI_Allreduce(&mlocal, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  const double m = mmin / force->ftm2v;
+  if (!(m > 0.0) || !(m < HUGE_VAL)) return;
+  const double dtcrit = 2.0 * sqrt(m / law.kn);
+  const double damp = law.damp * update->dt / m;
+  if ((update->dt > dtcrit || damp >= 2.0) && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix ice/indenter {}: timestep {:.4g} against the contact's critical time step 2 sqrt(m/kn) = "
+                   "{:.4g} of the lightest node (m = {:.4g}) and damping C dt / m = {:.3g} (must be < 2): the "
+                   "contact is unstable, nodes will gain energy at each impact; reduce the timestep, kn or damp",
+                   id, update->dt, dtcrit, mmin, damp);
 }
 
 void FixIceIndenter::min_setup(int /*vflag*/)
@@ -195,6 +284,20 @@ void FixIceIndenter::apply(IceLattice::ContactStep step)
         for (int k = 0; k < HISTORY_WIDTH; k++) h[k] = 0.0;
       }
       continue;
+    }
+    // a node in contact that moves faster than no ice lattice does: the run has blown up
+    if (step == IceLattice::ContactStep::ADVANCE && blowup_length > 0.0) {
+      const double mi = (atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]) / force->ftm2v;
+      const double v2 = vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2];
+      const double scale = blowup_length * sqrt(law.kn / mi);
+      if (!(v2 <= BLOWUP_SPEED * BLOWUP_SPEED * scale * scale))
+        error->one(FLERR,
+                   "Fix ice/indenter {}: node {} touches the structure at {:.4g} (velocity units) relative to it, "
+                   "{:.3g} times the contact's speed scale min(R, l) sqrt(kn/m) = {:.4g}, at step {}: the run has "
+                   "gone unstable (its kinetic energy grows with no work to supply it). Likely causes: a time step "
+                   "above the contact's critical 2 sqrt(m/kn) (the setup warns), or a node radius R or kn in the "
+                   "wrong units",
+                   id, atom->tag[i], sqrt(v2), sqrt(v2) / scale, scale, update->ntimestep);
     }
     const bool touching = h && h[TOUCHING] != 0.0;
     const IceLattice::ContactForce cf = IceLattice::contact_force(law, delta, n, vr, h, touching, dt, step);

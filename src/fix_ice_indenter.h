@@ -68,6 +68,13 @@ class FixIceIndenter : public Fix {
   double **history;
   int nmax_history;
 
+  // the checks of each setup: the node radius against the lattice spacing, the time
+  // step against the contact's critical one; and of each step: the speed of a node in
+  // contact against BLOWUP_SPEED length sqrt(kn/m) (length: min(R, l))
+  double spacing;          // l: the mean length of the group's intact bonds (0: no bonds)
+  double blowup_length;    // min(R, l)
+  void check_setup();
+
   void current_shift(double *d) const;    // how far the structure has moved
   void apply(IceLattice::ContactStep step);
 };

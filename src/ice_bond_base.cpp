@@ -292,12 +292,8 @@ void IceBondBase::check_bonds()
       if (bond_type[i][m] <= 0 || atom->map(bond_atom[i][m]) >= 0) continue;
       const double *v = store->find(i, bond_atom[i][m]);
       const bool broken = v && v[FixIceBondState::STATUS] >= FixIceBondState::BROKEN;
-      if (!broken || handover)
-        error->one(FLERR,
-                   "Bond style {}: the atoms of {} bond {}-{} are farther apart than the "
-                   "ghost-atom cutoff; increase it with comm_modify cutoff (with pair ice/contact "
-                   "above handover x r0 + skin), or the time step is too large and the lattice blew up",
-                   style_name, broken ? "broken" : "intact", tag[i], bond_atom[i][m]);
+      // the cause (an atom that left the box, or the ghost cutoff) is named in compute()
+      if (!broken || handover) missing.note(tag[i], bond_atom[i][m], broken);
     }
 
   if (!check_stretch) return;
@@ -450,6 +446,7 @@ void IceBondBase::compute(int eflag, int vflag)
   }
   if (neighbor->nbondlist > 0) compute_bonds();
   broken_types.retype(lmp, store);    // the bonds that broke in this step get their broken type
+  if (neighbor->ago == 0) missing.report(lmp, style_name);    // all ranks: a partner check_bonds missed
   if (atom_values) atom_values->end_loop();
 }
 

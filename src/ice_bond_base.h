@@ -14,6 +14,7 @@
 #include "force.h"
 #include "ice_args.h"
 #include "ice_broken_type.h"
+#include "ice_lost_atoms.h"
 #include "ice_bond_view.h"
 #include "neighbor.h"
 
@@ -119,6 +120,7 @@ class IceBondBase : public Bond {
   double lastdt;               // and the time step it advanced the state by
   double handover_factor;      // bond_style keyword handover
   IceLattice::BrokenTypes broken_types;    // bond_style keyword broken type N
+  IceLattice::MissingPartner missing;      // a bond whose partner check_bonds did not find
 
   // the style's force computation: builds its law and calls bond_loop(law)
   virtual void compute_bonds() = 0;

@@ -124,4 +124,101 @@ fix n all nve
 timestep 1.78e-4
 run 0
 """, ["ice/contact", "critical time step", "unstable"], warn=True)
+# issue 31, item 4: structures and contacts, as the bond styles check bonds
+IND80 = {"nx": 10, "ny": 8, "ft": 1e5}    # 80 nodes, l = 1 m
+# a node radius in the wrong units (it ran to KE 3e22 J with f_ind[2] = -2e16 N at step 0)
+expect("indenter radius 1e6 on a lattice of l = 1 m", BRITTLE + """fix ind mid ice/indenter segment 0 2 9 2 kn 1e9 radius 1e6
+fix n mid nve
+fix 2 all enforce2d
+timestep 1e-4
+run 100
+""", ["Fix ice/indenter ind: the node radius R = 1e+06 is", "times the lattice spacing l = 1.00", "typically l/2"], IND80)
+expect("indenter radius larger than the spacing", BRITTLE + """fix ind mid ice/indenter segment 0 -3 9 -3 kn 1e9 radius 2
+fix n mid nve
+run 0
+""", ["Fix ice/indenter ind: the node radius R = 2 is larger than the lattice spacing", "disks of bonded neighbours overlap"],
+       IND80, warn=True)
+# the structure placed inside the ice: its springs' energy becomes kinetic energy
+expect("indenter inside the ice", BRITTLE + """fix ind mid ice/indenter segment 0 2 9 2 kn 1e9 radius 0.5
+fix n mid nve
+run 0
+""", ["Fix ice/indenter ind:", "node(s) overlap the structure by more than R/2", "inside the ice"], IND80, warn=True)
+# a time step above the contact's critical one: each impact multiplies the node's energy
+out = expect("indenter contact unstable for the time step", two_atoms(x2=1.0) + """bond_style ice/brittle
+bond_coeff 1 1e9 0 1e5
+fix ind all ice/indenter segment 1.52 -3 1.52 3 kn 1e13 radius 0.5
+fix n all nve
+velocity all set 0.1 0.0 0.0 units box
+timestep 1.0e-4
+thermo 1000
+thermo_style custom step ke
+run 10000
+""", ["Fix ice/indenter ind: timestep 0.0001 against the contact's critical time step", "unstable"], warn=True)
+kes = [float(l.split()[1]) for l in out.splitlines() if len(l.split()) == 2 and l.split()[0].isdigit()]
+print(f"  (kinetic energy {kes[0]:.3g} J at step 0, {max(kes):.3g} J at most: the warning's case)")
+# a node hitting the structure at a speed no ice lattice reaches
+expect("indenter contact at 8e5 m/s", two_atoms(x2=1.0) + """bond_style ice/brittle
+bond_coeff 1 1e9 0 1e5
+fix ind all ice/indenter segment 1.6 -3 1.6 3 kn 1e9 radius 0.5
+fix n all nve
+velocity all set 0.0 0.0 0.0 units box
+group two id 2
+velocity two set 8.0e5 0.0 0.0 units box
+timestep 1.0e-8
+run 100
+""", ["Fix ice/indenter ind: node 2 touches the structure at", "the run has gone unstable", "kinetic energy grows"])
+
+# issue 31, item 5: an atom that leaves through an f boundary is named as such, not as the
+# ghost cutoff (three bonded atoms drift out of the box at 10 m/s)
+LOST = """
+units si
+dimension 2
+boundary f f p
+atom_style bond
+atom_modify map array
+region box block -5 5 -5 5 -0.5 0.5
+create_box 1 box bond/types 1 extra/bond/per/atom 2
+create_atoms 1 single 3.4 0.0 0.0 units box
+create_atoms 1 single 3.9 0.0 0.0 units box
+create_atoms 1 single 4.4 0.0 0.0 units box
+mass 1 1.0
+create_bonds single/bond 1 1 2
+create_bonds single/bond 1 2 3
+bond_style ice/brittle
+bond_coeff 1 1e9 0 1e5
+velocity all set 10.0 0.0 0.0 units box
+fix 1 all nve
+fix 2 all enforce2d
+timestep 1e-6
+thermo 100000
+"""
+expect("an atom lost through an f boundary", LOST + "run 200000\n",
+       ["Bond style ice/brittle: atom 3 of intact bond 2-3 is no longer in the box", "non-periodic (f) boundary",
+        "2 of 3 atoms are left"])
+out = expect("an atom lost, thermo_modify lost warn", LOST + "thermo_modify lost warn\nrun 200000\n",
+             ["atom 3 of intact bond 2-3 is no longer in the box", "Lost atoms: original 3 current 2"], warn=True)
+# and the ghost cutoff where that is the cause: an intact bond longer than the cutoff, on 2 ranks
+expect("an intact bond beyond the ghost cutoff, 2 ranks", """
+units si
+dimension 2
+boundary f f p
+atom_style bond
+atom_modify map array
+processors 2 1 1
+region box block -5 5 -5 5 -0.5 0.5
+create_box 1 box bond/types 1 extra/bond/per/atom 2
+create_atoms 1 single -2.2 0.0 0.0 units box
+create_atoms 1 single -1.2 0.0 0.0 units box
+create_atoms 1 single 1.2 0.0 0.0 units box
+create_atoms 1 single 2.2 0.0 0.0 units box
+mass 1 1.0
+create_bonds single/bond 1 1 2
+create_bonds single/bond 1 2 3
+create_bonds single/bond 1 3 4
+comm_modify cutoff 1.0
+bond_style ice/brittle
+bond_coeff 1 1e9 0 inf
+fix 1 all nve
+run 10
+""", ["Bond style ice/brittle: the atoms of intact bond", "farther apart than the ghost-atom cutoff"], np=2)
 finish()
