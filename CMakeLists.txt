@@ -90,6 +90,12 @@ target_compile_definitions(icelattice_styles PUBLIC LAMMPS_SMALLBIG)
 if(ICELATTICE_COMM_2021)
   target_compile_definitions(icelattice_styles PUBLIC ICELATTICE_COMM_2021)
 endif()
+# lmp_ice defines ICELATTICE_POTENTIALS: the installed material sets beside its bin/, or
+# those of this source tree (glue/icelattice_register.cpp)
+include(GNUInstallDirs)
+file(RELATIVE_PATH ICELATTICE_REL_POTENTIALS /p/${CMAKE_INSTALL_BINDIR} /p/${CMAKE_INSTALL_DATADIR}/icelattice/potentials)
+set_source_files_properties(glue/icelattice_register.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ICELATTICE_REL_POTENTIALS=\"${ICELATTICE_REL_POTENTIALS}\";ICELATTICE_SOURCE_POTENTIALS=\"${CMAKE_CURRENT_SOURCE_DIR}/potentials\"")
 target_compile_options(icelattice_styles PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # The force loops of ice/brittle and ice/viscoelastic take sqrt, cbrt and pow of
 # non-negative values only, so they never set errno there; without the errno
@@ -126,12 +132,16 @@ if(NOT ICELATTICE_PLUGIN_ONLY)
 
   # cmake --install build [--prefix P]: lmp_ice, the plugin, and the Python module with
   # the plugin beside it (icelattice.register() finds it there), for Debian's python3
-  include(GNUInstallDirs)
   set(ICELATTICE_PYTHON_DIR "lib/python3/dist-packages" CACHE STRING "Python module folder (under the prefix)")
   install(TARGETS lmp_ice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(TARGETS icelatticeplugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/icelattice)
   install(FILES python/icelattice.py DESTINATION ${ICELATTICE_PYTHON_DIR})
   install(TARGETS icelatticeplugin LIBRARY DESTINATION ${ICELATTICE_PYTHON_DIR})
+  # the material sets (decks read them with include ${ICELATTICE_POTENTIALS}/<set>) and the
+  # documentation
+  install(DIRECTORY potentials/ DESTINATION ${CMAKE_INSTALL_DATADIR}/icelattice/potentials)
+  install(DIRECTORY doc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/icelattice)
+  install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/icelattice)
 elseif(ICELATTICE_TEST_LMP)
   enable_testing()
   add_subdirectory(tests)

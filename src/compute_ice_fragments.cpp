@@ -126,7 +126,14 @@ void ComputeIceFragments::evaluate()
   // [0] single nodes, [1] the largest of their volumes (a maximum), then by volume bin
   // their count and their volume
   std::vector<double> sums(2 + 2 * nbins, 0.0);
-  std::unordered_map<double, std::pair<double, double>> pieces;    // fragment ID -> (nodes, volume) here
+  // the pieces of the larger fragments on this rank, per union-find set (its root)
+  const int nall = nlocal + atom->nghost;
+  if ((int) set_nodes.size() < nall) {
+    set_nodes.resize(nall);
+    set_volume.resize(nall);
+  }
+  std::fill(set_nodes.begin(), set_nodes.begin() + nall, 0.0);
+  std::fill(set_volume.begin(), set_volume.begin() + nall, 0.0);
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double v = volume(i);
@@ -137,23 +144,23 @@ void ComputeIceFragments::evaluate()
       sums[2 + k] += 1.0;
       sums[2 + nbins + k] += v;
     } else {
-      auto &p = pieces[id[i]];
-      p.first += 1.0;
-      p.second += v;
+      const int r = labels.set_of(i);
+      set_nodes[r] += 1.0;
+      set_volume[r] += v;
     }
   }
   std::vector<double> allsums(sums.size());
   MPI_Allreduce(sums.data(), allsums.data(), (int) sums.size(), MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&sums[1], &allsums[1], 1, MPI_DOUBLE, MPI_MAX, world);
 
-  // every rank gathers the pieces (id, nodes, volume) of every rank and adds them up
+  // every rank gathers the pieces (ID, nodes, volume) of every rank and adds them up
   std::vector<double> mine;
-  mine.reserve(3 * pieces.size());
-  for (const auto &p : pieces) {
-    mine.push_back(p.first);
-    mine.push_back(p.second.first);
-    mine.push_back(p.second.second);
-  }
+  for (int r = 0; r < nall; r++)
+    if (set_nodes[r] > 0.0) {
+      mine.push_back(id[r]);
+      mine.push_back(set_nodes[r]);
+      mine.push_back(set_volume[r]);
+    }
   int nmine = (int) mine.size();
   std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);

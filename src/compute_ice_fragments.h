@@ -15,6 +15,8 @@ ComputeStyle(ice/fragments,ComputeIceFragments);
 #include "compute.h"
 #include "ice_fragments.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 // The fragments of the group's ice from the intact bonds (IceLattice::FragmentLabels):
@@ -42,6 +44,7 @@ class ComputeIceFragments : public Compute {
   double rho;        // density: a node's volume is its mass / rho
   double vunit;      // V0 of the volume bins; <= 0: the smallest node volume of the group
   bigint computed;   // the step of the last evaluation (-1: none)
+  std::vector<double> set_nodes, set_volume;    // per union-find set on this rank
   void evaluate();   // both the vector and the array
 };
 

@@ -14,15 +14,17 @@
 #include "force.h"
 #include "ice_compat.h"
 #include "memory.h"
+#include "neighbor.h"
 
 #include <cmath>
+#include <utility>
 
 using namespace LAMMPS_NS;
 
 namespace IceLattice {
 
 FragmentLabels::FragmentLabels(LAMMPS *lmp, Compute *c) :
-    Pointers(lmp), owner(c), mode(IDS), nmax(0), id(nullptr), deg(nullptr), parent(nullptr), best(nullptr),
+    Pointers(lmp), owner(c), mode(IDS), nmax(0), id(nullptr), deg(nullptr), parent(nullptr), weight(nullptr), best(nullptr),
     nrounds(0), changed(false)
 {
 }
@@ -32,6 +34,7 @@ FragmentLabels::~FragmentLabels()
   memory->destroy(id);
   memory->destroy(deg);
   memory->destroy(parent);
+  memory->destroy(weight);
   memory->destroy(best);
 }
 
@@ -41,11 +44,13 @@ void FragmentLabels::grow()
   memory->destroy(id);
   memory->destroy(deg);
   memory->destroy(parent);
+  memory->destroy(weight);
   memory->destroy(best);
   nmax = atom->nmax;
   memory->create(id, nmax, "ice/fragments:id");
   memory->create(deg, nmax, "ice/fragments:degree");
   memory->create(parent, nmax, "ice/fragments:parent");
+  memory->create(weight, nmax, "ice/fragments:weight");
   memory->create(best, nmax, "ice/fragments:best");
 }
 
@@ -56,6 +61,15 @@ int FragmentLabels::root(int i)
     i = parent[i];
   }
   return i;
+}
+
+void FragmentLabels::unite(int i, int j)
+{
+  int ri = root(i), rj = root(j);
+  if (ri == rj) return;
+  if (weight[ri] > weight[rj]) std::swap(ri, rj);
+  parent[ri] = rj;
+  weight[rj] += weight[ri];
 }
 
 void FragmentLabels::label(int groupbit, bool dynamic)
@@ -77,24 +91,40 @@ void FragmentLabels::label(int groupbit, bool dynamic)
 
   for (int i = 0; i < nall; i++) {
     parent[i] = i;
+    weight[i] = 1;
     deg[i] = 0;
     id[i] = (mask[i] & groupbit) ? (double) tag[i] : 0.0;
   }
-  // the intact bonds listed by the local atoms join their atoms (the partner local or
-  // a ghost: an intact bond is never longer than the ghost cutoff, the bond styles check)
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    for (int m = 0; m < num_bond[i]; m++) {
-      if (bond_type[i][m] <= 0) continue;
-      const int j = atom->map(bond_atom[i][m]);
-      if (j < 0 || !(mask[j] & groupbit)) continue;
-      const double *s = store ? store->find(i, bond_atom[i][m]) : nullptr;
-      if (s && s[FixIceBondState::STATUS] >= FixIceBondState::BROKEN) continue;
-      const int ri = root(i), rj = root(j);
-      if (ri != rj) parent[ri] = rj;
-      // newton_bond off: each atom lists its own bonds; on: one of them lists it
+  if (store) {
+    // the step's bond list and the store's status of each entry (the bond list is that
+    // of the last neighbour-list build, and computes run after it): each bond of a local
+    // atom once on this rank (newton_bond off: a bond with a ghost partner once on each
+    // of the two ranks); the partner local or a ghost: an intact bond is never longer
+    // than the ghost-atom cutoff, the bond styles check
+    const int nbondlist = neighbor->nbondlist;
+    int **bondlist = neighbor->bondlist;
+    const unsigned char *status = store->status_list();
+    for (int n = 0; n < nbondlist; n++) {
+      const int i = bondlist[n][0], j = bondlist[n][1];
+      if (bondlist[n][2] <= 0 || status[n] >= FixIceBondState::BROKEN) continue;
+      if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) continue;
+      unite(i, j);
       deg[i]++;
-      if (newton_bond) deg[j]++;
+      deg[j]++;    // newton_bond off and j a ghost: its owner counts it, the reverse sum skips it
+    }
+  } else {
+    // another bond style: every bond of the local atoms' lists is intact
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      for (int m = 0; m < num_bond[i]; m++) {
+        if (bond_type[i][m] <= 0) continue;
+        const int j = atom->map(bond_atom[i][m]);
+        if (j < 0 || !(mask[j] & groupbit)) continue;
+        unite(i, j);
+        // newton_bond off: each atom lists its own bonds; on: one of them lists it
+        deg[i]++;
+        if (newton_bond) deg[j]++;
+      }
     }
   }
   if (newton_bond) {
@@ -102,6 +132,7 @@ void FragmentLabels::label(int groupbit, bool dynamic)
     reverse_comm(comm, owner);
   }
 
+  for (int i = 0; i < nall; i++) parent[i] = root(i);    // flat: root(i) is parent[i] from here on
   nrounds = 0;
   while (true) {
     nrounds++;
@@ -111,17 +142,19 @@ void FragmentLabels::label(int groupbit, bool dynamic)
     for (int i = 0; i < nall; i++) best[i] = HUGE_VAL;
     for (int i = 0; i < nall; i++)
       if (mask[i] & groupbit) {
-        const int r = root(i);
+        const int r = parent[i];
         if (id[i] < best[r]) best[r] = id[i];
       }
     for (int i = 0; i < nall; i++)
       if (mask[i] & groupbit) {
-        const double b = best[root(i)];
+        const double b = best[parent[i]];
         if (b < id[i]) {
           id[i] = b;
           if (i < nlocal) changed = true;
         }
       }
+    // one rank without ghost atoms (no periodic images): every set has its ID now
+    if (comm->nprocs == 1 && atom->nghost == 0) break;
     mode = IDS;
     reverse_comm(comm, owner);    // the owners take the smallest of their ghosts' IDs
     int mine = changed ? 1 : 0, any = 0;
@@ -177,7 +210,7 @@ void FragmentLabels::unpack_reverse_comm(int n, int *list, double *buf)
 
 double FragmentLabels::memory_usage() const
 {
-  return (double) nmax * (2 * sizeof(double) + 2 * sizeof(int));
+  return (double) nmax * (2 * sizeof(double) + 3 * sizeof(int));
 }
 
 }    // namespace IceLattice

@@ -46,6 +46,8 @@ class FragmentLabels : protected LAMMPS_NS::Pointers {
   void label(int groupbit, bool dynamic);
   double *ids() const { return id; }
   int degree(int i) const { return deg[i]; }
+  // the set of atom i on this rank (an atom index); the atoms of one set share an ID
+  int set_of(int i) { return root(i); }
   int rounds() const { return nrounds; }    // of the last label()
   double memory_usage() const;
 
@@ -61,12 +63,14 @@ class FragmentLabels : protected LAMMPS_NS::Pointers {
   double *id;     // per atom (local and ghost): fragment ID
   int *deg;       // per atom: intact bonds in the group
   int *parent;    // union-find over local and ghost atoms
+  int *weight;    // per set root: its atoms (union by size: shallow trees)
   double *best;   // per set root: the smallest ID of its members
   int nrounds;
   bool changed;    // a local atom's ID fell in this round (also in unpack_reverse_comm)
 
   void grow();
   int root(int i);
+  void unite(int i, int j);
 };
 
 }    // namespace IceLattice

@@ -12,7 +12,7 @@ if(ICELATTICE_TEST_LMP)
   set(_lmp_env "ICE_LMP=${CMAKE_CURRENT_SOURCE_DIR}/lmp_with_plugin.py;ICE_TEST_LMP=${ICELATTICE_TEST_LMP};ICE_TEST_PLUGIN=$<TARGET_FILE:icelatticeplugin>")
 else()
   set(_lmp_env "ICE_LMP=$<TARGET_FILE:lmp_ice>;ICELATTICE_PLUGIN=$<TARGET_FILE:icelatticeplugin>")
-  list(APPEND ICE_TESTS python)    # Debian's python3-lammps: the 2021 library
+  list(APPEND ICE_TESTS python install)    # Debian's python3-lammps: the 2021 library; cmake --install
 endif()
 # Open MPI's session directory: one base per test, so that two tests that start MPI at the
 # same moment (ctest -j2) do not race to create the shared one (Open MPI 4 fails with
