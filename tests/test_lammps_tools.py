@@ -119,6 +119,8 @@ for newton, np in (("on", 1), ("off", 1), ("on", 2)):
           f"{label}: write_data's Bond Coeffs: type 2 = type 1 = {' '.join(c1[0][1:])}")
     check(pieces(a1, 4) == 1 and pieces(a1, 3) == 2,
           f"{label}: compute fragment/atom sees {pieces(a1, 4)} fragment, ice/fragment/atom {pieces(a1, 3)}")
+    check([b[3:6] for b in b0] == [b[3:6] for b in b1],
+          f"{label}: compute bond/local gives every bond the same dist, force and engpot with and without the keyword")
     open_broken = [b for b in b1 if int(b[0]) == 2 and float(b[3]) > 1.2]
     check(open_broken and all(float(b[4]) == 0.0 and float(b[5]) == 0.0 for b in open_broken),
           f"{label}: compute bond/local: the {len(open_broken)} open broken bonds have force 0 and engpot 0")
@@ -193,6 +195,29 @@ check(after["lf"] == after["fa"] and after["lf"] > 1,
       f"after delete_bonds ... special, compute fragment/atom sees the 2 pieces: largest ID {after['lf']:.0f} "
       f"= ice/fragment/atom's {after['fa']:.0f}")
 
+# delete_bonds without remove: the broken bonds are turned off (type -2), still listed
+OFF = """
+run ${steps}
+variable nb0 equal bonds
+print "BEFORE bonds = $(v_nb0) broken = $(c_cr[1]) intact = $(c_cr[3])"
+delete_bonds all bond 2
+compute lfmax all reduce max c_lf
+compute famax all reduce max c_fa
+thermo_style custom step bonds c_cr[1] c_cr[3] c_lfmax c_famax
+undump dl
+dump dl2 all local 100 bonds_off2.dump c_pl[1]
+run 100
+print "AFTER bonds = $(bonds) broken = $(c_cr[1]) intact = $(c_cr[3]) lf = $(c_lfmax) fa = $(c_famax)"
+"""
+_, out = run(deck(True, extra=OFF), wd, dict(STRIP, tag="off"))
+before, after = values(out, "BEFORE"), values(out, "AFTER")
+bonds = last_snapshot(os.path.join(wd, "bonds_off2.dump"), "ENTRIES")
+check(after["bonds"] == before["bonds"] and after["broken"] == 0 and after["intact"] == before["intact"]
+      and after["lf"] == 1 and after["fa"] > 1 and [int(b[0]) for b in bonds].count(-2) == before["broken"],
+      f"delete_bonds all bond 2 (no remove): the {before['broken']:.0f} broken bonds get type -2 "
+      f"(property/local lists them so), stay in the lists ({after['bonds']:.0f} bonds), compute fragment/atom "
+      f"still sees 1 fragment, ice/cracks counts them in neither [1] nor [3]")
+
 # ------------------------------------------------- read_data of the written file
 READ = """
 units si
@@ -222,6 +247,16 @@ got = values(out, "READ")
 check(got["broken"] == ref["broken"] and got["fa"] == ref["fa"],
       f"read_data of write_data's file with broken type 2: {got['broken']:.0f} broken bonds (the bonds of type 2), "
       f"fragments as before (largest fragment ID {got['fa']:.0f})")
+_, out = run(READ.replace("bond_style ice/brittle broken type 2", "bond_style ice/brittle"), wd)
+plain = values(out, "READ")
+check(plain["broken"] == 0 and plain["fa"] == 1,
+      f"the same file read without the keyword: its bonds of type 2 are ordinary bonds ({plain['broken']:.0f} broken, "
+      f"1 fragment)")
+_, out = run(READ.replace("bond_style ice/brittle broken type 2", "bond_style ice/brittle")
+             .replace("data_bt_on_1.data", "data_plain_on_1.data"), wd)
+plain = values(out, "READ")
+check(plain["broken"] == 0 and plain["fa"] == 1,
+      f"write_data without the keyword, read back: every bond intact again ({plain['broken']:.0f} broken, 1 fragment)")
 rc, out = run(READ.replace("read_data data_bt_on_1.data extra/special/per/atom 10",
                            "read_data data_bt_on_1.data extra/special/per/atom 10\nbond_coeff 2 2e9 0 4e5"),
               wd, expect_ok=False)
