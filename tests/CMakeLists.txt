@@ -5,14 +5,14 @@ if(NOT ICE_PYTHON)
   find_program(ICE_PYTHON NAMES python3 REQUIRED)
 endif()
 
-set(ICE_TESTS stress_atom coulomb uniaxial energy break cracks restart mpi bad_input viscoelastic viscoelastic_lattice clear energy_balance indenter indentation stability buoyancy extremes contact handover ridge ridge_layer similarity sustained field silent softening gf_material indenter3d lattice3d flexure 3d_invariance slope standoff)
+set(ICE_TESTS stress_atom coulomb uniaxial energy break cracks restart mpi bad_input viscoelastic viscoelastic_lattice clear energy_balance indenter indentation stability buoyancy extremes contact handover ridge ridge_layer similarity sustained field silent softening gf_material indenter3d lattice3d flexure 3d_invariance slope standoff fragments lammps_tools)
 set(_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 if(ICELATTICE_TEST_LMP)
   # the same tests against another LAMMPS, which loads the plugin with `plugin load`
   set(_lmp_env "ICE_LMP=${CMAKE_CURRENT_SOURCE_DIR}/lmp_with_plugin.py;ICE_TEST_LMP=${ICELATTICE_TEST_LMP};ICE_TEST_PLUGIN=$<TARGET_FILE:icelatticeplugin>")
 else()
   set(_lmp_env "ICE_LMP=$<TARGET_FILE:lmp_ice>;ICELATTICE_PLUGIN=$<TARGET_FILE:icelatticeplugin>")
-  list(APPEND ICE_TESTS python)    # Debian's python3-lammps: the 2021 library
+  list(APPEND ICE_TESTS python install)    # Debian's python3-lammps: the 2021 library; cmake --install
 endif()
 # Open MPI's session directory: one base per test, so that two tests that start MPI at the
 # same moment (ctest -j2) do not race to create the shared one (Open MPI 4 fails with
@@ -32,6 +32,8 @@ set_tests_properties(handover PROPERTIES PROCESSORS 2)
 set_tests_properties(ridge PROPERTIES PROCESSORS 2)
 set_tests_properties(flexure PROPERTIES PROCESSORS 2)
 set_tests_properties(3d_invariance PROPERTIES PROCESSORS 2)
+set_tests_properties(fragments PROPERTIES PROCESSORS 2)
+set_tests_properties(lammps_tools PROPERTIES PROCESSORS 2)
 
 # LAMMPS's own bond-style unit test on ice/brittle and ice/viscoelastic (tests/harness/)
 add_subdirectory(harness)
