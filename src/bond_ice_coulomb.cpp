@@ -105,6 +105,15 @@ template <bool DASHPOT, bool TALLY> struct CoulombLaw {
   double dt;    // this step's (0 for a repeated step: no dashpot tally)
   bool tally_failure;
 
+  // an intact element's spring force plus its dashpot, whose work is tallied
+  ICE_LAW_INLINE double with_dashpot(double spring, const IceLattice::BondView &bond,
+                                     const BondIceCoulomb::TypeCoeff &c, int n) const
+  {
+    if (!DASHPOT) return spring;
+    if (TALLY) store->accumulate(n, Store::E_DAMP, c.b * bond.rdot * bond.rdot * dt);
+    return spring + c.b * bond.rdot;
+  }
+
   ICE_LAW_INLINE double force(const IceLattice::BondView &bond, double &energy) const
   {
     const int n = bond.n;
@@ -158,12 +167,7 @@ template <bool DASHPOT, bool TALLY> struct CoulombLaw {
         s[UH] = u;
       }
       energy = 0.5 * fs * u;
-      double f = fs;
-      if (DASHPOT) {
-        f += c.b * bond.rdot;
-        if (TALLY) store->accumulate(n, Store::E_DAMP, c.b * bond.rdot * bond.rdot * dt);
-      }
-      return f;
+      return with_dashpot(fs, bond, c, n);
     }
 
     // elastic: does the stress at the bond reach the envelope? Its principal stresses
@@ -213,12 +217,7 @@ template <bool DASHPOT, bool TALLY> struct CoulombLaw {
       store->set(n, Store::STATUS, Store::BROKEN);
     }
     energy = 0.5 * spring * u;
-    double f = spring;
-    if (DASHPOT) {
-      f += c.b * bond.rdot;
-      if (TALLY) store->accumulate(n, Store::E_DAMP, c.b * bond.rdot * bond.rdot * dt);
-    }
-    return f;
+    return with_dashpot(spring, bond, c, n);
   }
 };
 

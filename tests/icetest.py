@@ -181,3 +181,24 @@ create_atoms 1 single {x2} 0.0 0.0 units box
 mass 1 {mass}
 create_bonds single/bond 1 1 2 {special}
 """
+
+
+def resumed(restart, steps, setforce="0.0 0.0 0.0", thermo_style="step atoms bonds c_cr[1] c_cr[2] c_cr[3] pe ke", every=50):
+    """The second half of a restarted run of a LATTICE deck with held top and bottom rows
+    (FRACTURE's, or setforce NULL 0.0 0.0 for rows free in x): read_restart, the settings a
+    restart file does not keep, the fixes, compute cr, thermo, run."""
+    return f"""
+read_restart {restart}
+comm_modify vel yes cutoff 3.0
+neighbor 0.3 bin
+neigh_modify delay 0 every 1 check yes
+fix 1 all nve
+fix 2 all enforce2d
+fix ftop top setforce {setforce}
+fix fbot bot setforce {setforce}
+compute cr all ice/cracks
+thermo {every}
+thermo_style custom {thermo_style}
+thermo_modify norm no format float %.15g lost error
+run {steps}
+"""

@@ -6,7 +6,7 @@ uniaxial tension fails at sigma_t within 10 %, in tension only; the energy balan
 continuous run bit for bit (b = 0: crushing, softening and the node stresses carried);
 1 and 2 MPI ranks give the same failure; bad coefficients stop with a clear error."""
 import os
-from icetest import LATTICE, check, finish, run, thermo, workdir
+from icetest import LATTICE, check, finish, resumed, run, thermo, workdir
 
 wd = workdir("coulomb")
 SIGT, SIGC, MU, GF = 0.4e6, 3.2e6, 0.7, 54.1
@@ -81,21 +81,8 @@ rcommon = dict(common, coeffs=COEFFS0, rate=0.006)
 dump = "write_dump all custom {} id x y vx vy modify sort id format float %.17g\n"
 _, out_c = run(DECK + f"run {2 * N}\n" + dump.format("continuous.dump"), wd, rcommon)
 _, out_a = run(DECK + f"run {N}\nwrite_restart half.restart\n", wd, rcommon)
-second = f"""
-read_restart half.restart
-comm_modify vel yes cutoff 3.0
-neighbor 0.3 bin
-neigh_modify delay 0 every 1 check yes
-fix 1 all nve
-fix 2 all enforce2d
-fix ftop top setforce NULL 0.0 0.0
-fix fbot bot setforce NULL 0.0 0.0
-compute cr all ice/cracks
-thermo 100
-thermo_style custom step c_cr[1] c_cr[4] c_cr[5] pe ke
-thermo_modify norm no format float %.15g lost error
-run {N}
-""" + dump.format("restarted.dump")
+second = resumed("half.restart", N, setforce="NULL 0.0 0.0", thermo_style="step c_cr[1] c_cr[4] c_cr[5] pe ke", every=100) + \
+    dump.format("restarted.dump")
 _, out_b = run(second, wd, {})
 
 

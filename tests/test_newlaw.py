@@ -9,7 +9,7 @@ trajectory; it breaks bonds on the stress; restart reproduces a continuous run b
 agree."""
 import os
 import subprocess
-from icetest import FRACTURE, ROOT, check, finish, run, thermo, two_atoms, workdir
+from icetest import FRACTURE, ROOT, check, finish, resumed, run, thermo, two_atoms, workdir
 import icetest
 
 wd = workdir("newlaw")
@@ -92,21 +92,7 @@ law = {"style": "ice/testlaw", "coeffs": f"1e9 0 {SMAX}", "ft": "inf"}
 N = 1500
 _, out_c = with_binary(NEWLAW, FRACTURE + f"run {2 * N}\n" + dump.format("continuous.dump"), wd, dict(law, steps=2 * N))
 _, out_a = with_binary(NEWLAW, FRACTURE + f"run {N}\nwrite_restart half.restart\n", wd, dict(law, steps=N))
-second = f"""
-read_restart half.restart
-comm_modify vel yes cutoff 3.0
-neighbor 0.3 bin
-neigh_modify delay 0 every 1 check yes
-fix 1 all nve
-fix 2 all enforce2d
-fix ftop top setforce 0.0 0.0 0.0
-fix fbot bot setforce 0.0 0.0 0.0
-compute cr all ice/cracks
-thermo 100
-thermo_style custom step atoms bonds c_cr[1] c_cr[2] c_cr[3] pe ke
-thermo_modify norm no format float %.15g lost error
-run {N}
-""" + dump.format("restarted.dump")
+second = resumed("half.restart", N, thermo_style="step atoms bonds c_cr[1] c_cr[2] c_cr[3] pe ke", every=100) + dump.format("restarted.dump")
 _, out_r = with_binary(NEWLAW, second, wd)
 mid, end_c, end_r = thermo(out_a)[-1]["c_cr[1]"], thermo(out_c)[-1]["c_cr[1]"], thermo(out_r)[-1]["c_cr[1]"]
 c, rr = load("continuous.dump"), load("restarted.dump")

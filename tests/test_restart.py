@@ -11,7 +11,7 @@ difference is then amplified by fracture (measured: 5e-7 m after 1500 steps). Th
 dashpot case is checked on an intact, strained lattice.
 """
 import os
-from icetest import FRACTURE, check, finish, run, thermo, workdir
+from icetest import FRACTURE, check, finish, resumed, run, thermo, workdir
 
 wd = workdir("restart")
 N = 1500
@@ -32,21 +32,8 @@ def case(label, common, fractures):
 
     _, out_c = run(FRACTURE + f"run {2*N}\n" + dump.format("continuous.dump"), wd, dict(common, steps=2 * N))
     _, out_a = run(FRACTURE + f"run {N}\nwrite_restart half.restart\n", wd, dict(common, steps=N))
-    second = f"""
-    read_restart half.restart
-    comm_modify vel yes cutoff 3.0
-    neighbor 0.3 bin
-    neigh_modify delay 0 every 1 check yes
-    fix 1 all nve
-    fix 2 all enforce2d
-    fix ftop top setforce 0.0 0.0 0.0
-    fix fbot bot setforce 0.0 0.0 0.0
-    compute cr all ice/cracks
-    thermo 50
-    thermo_style custom step atoms bonds c_cr[1] c_cr[2] c_cr[3] pe ke f_ftop[2]
-    thermo_modify norm no format float %.15g lost error
-    run {N}
-    """ + dump.format("restarted.dump")
+    second = resumed("half.restart", N, thermo_style="step atoms bonds c_cr[1] c_cr[2] c_cr[3] pe ke f_ftop[2]") + \
+        dump.format("restarted.dump")
     _, out_b = run(second, wd, {})
 
     rc, ra, rb = thermo(out_c), thermo(out_a), thermo(out_b)
