@@ -267,9 +267,12 @@ check(rc != 0 and err and "broken type of type 1" in err[0],
 # ------------------------------------------- restart: the keyword goes with it
 # pulled at 0.1 m/s with dashpots, bonds break until step ~5500: those that break after a
 # restart at step 4250 must be retyped too
+# compute reduce of local values: LAMMPS 4 Feb 2025 wants `inputs local`, 29 Sep 2021 does
+# not know the keyword (the suite runs against both; ICE_TEST_LMP is the 2025 binary)
+INPUTS = " inputs local" if os.environ.get("ICE_TEST_LMP") else ""
 COUNT = """
 compute pc all property/local btype
-compute n2 all reduce sum c_pc
+compute n2 all reduce sum c_pc""" + INPUTS + """
 variable n2 equal c_n2-c_cr[3]-c_cr[1]
 thermo_style custom step c_cr[1] v_n2
 thermo_modify norm no format float %.15g lost error
