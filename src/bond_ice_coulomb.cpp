@@ -263,8 +263,8 @@ void BondIceCoulomb::compute_bonds()
   coeffs.resize(ntypes + 1);
   for (int i = 1; i <= ntypes; i++) {
     const double sinphi = mu[i] / sqrt(1.0 + mu[i] * mu[i]);
-    coeffs[i] = {k[i], b[i], sigt[i], 0.5 * sigc[i] * (1.0 - sinphi), sinphi,
-                 gf[i] * 0.25 * M_PI * (dim3 ? 1.0 : h[i]), dim3 ? 1.0 : 1.0 / h[i]};
+    coeffs[i] = {k[i], b[i], sigt[i], 0.5 * sigc[i] * (1.0 - sinphi), sinphi, work_per_crack(i),
+                 dim3 ? 1.0 : 1.0 / h[i]};
   }
   bool newstep;
   const double dt = step_dt(newstep);
@@ -276,6 +276,11 @@ void BondIceCoulomb::compute_bonds()
         bond_loop(law);
       },
       any_positive(b), tally_energy() && newstep);
+}
+
+double BondIceCoulomb::work_per_crack(int type) const
+{
+  return gf[type] * 0.25 * M_PI * (domain->dimension == 3 ? 1.0 : h[type]);
 }
 
 bool BondIceCoulomb::failed_in_shear(const double *s) const
@@ -302,8 +307,7 @@ double BondIceCoulomb::single_force(int type, double r, double rdot, const doubl
   }
   double fs = k[type] * u;
   if (o[MODE] == SOFTENING) {
-    const double w = gf[type] * 0.25 * M_PI * (domain->dimension == 3 ? 1.0 : h[type]) *
-        IceLattice::crack_measure(domain->dimension, s[Store::R0]);
+    const double w = work_per_crack(type) * IceLattice::crack_measure(domain->dimension, s[Store::R0]);
     const double uf = 2.0 * w / o[F0];
     fs = (u >= o[UH] && u >= uf) ? 0.0 : IceLattice::spring_force(u, o[UH], o[U0], uf, k[type], o[F0]);
   }

@@ -48,6 +48,8 @@ class BondIceCoulomb : public IceBondBase {
   std::vector<TypeCoeff> coeffs;
   int stress_offset;
   void check_coeff(const double *values, char **arg) override;
+  // the work of fracture per crack measure of a type: G_F (pi/4) h (2-D), G_F (pi/4) (3-D)
+  double work_per_crack(int type) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -455,11 +455,11 @@ void IceBondBase::ev_tally_vector(int i1, int i2, int nlocal, int newton_bond, d
                                   const double *f1, const double *del)
 {
   // as ev_tally(): the whole bond on a rank that owns both atoms (or with newton_bond),
-  // half of it on each rank that owns one
-  const double share = (newton_bond || (i1 < nlocal && i2 < nlocal)) ? 1.0 : 0.5;
+  // half of it on each rank that owns one (a bond-list entry has a local atom)
   const bool on1 = newton_bond || i1 < nlocal, on2 = newton_bond || i2 < nlocal;
+  const double share = (on1 && on2) ? 1.0 : 0.5;
   if (eflag_either) {
-    if (eflag_global) energy += (on1 && on2 ? 1.0 : (on1 || on2) ? 0.5 : 0.0) * ebond;
+    if (eflag_global) energy += share * ebond;
     if (eflag_atom) {
       if (on1) eatom[i1] += 0.5 * ebond;
       if (on2) eatom[i2] += 0.5 * ebond;
